@@ -1,0 +1,18 @@
+# All dependencies come from Debian packages (scripts/install-deps installs them).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+if(LIBERO_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+endif()
+if(LIBERO_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+# yaml-cpp 0.7 on Debian exports the plain target name only.
+if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
+  add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
+endif()

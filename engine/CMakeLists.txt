@@ -1,0 +1,22 @@
+# The runtime library: one shared library that plugins and embedding programs link against.
+# Each src/ folder is one part of the map in docs/ (core, tree, fsm, bdi, load, ...).
+file(GLOB_RECURSE LIBERO_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(libero_engine SHARED ${LIBERO_ENGINE_SOURCES})
+add_library(libero::engine ALIAS libero_engine)
+set_target_properties(libero_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME libero VERSION ${PROJECT_VERSION} SOVERSION 0)
+target_include_directories(libero_engine
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(libero_engine
+  PUBLIC Eigen3::Eigen
+  PRIVATE libero_warnings yaml-cpp::yaml-cpp pugixml::pugixml PkgConfig::LUA ${CMAKE_DL_LIBS})
+target_compile_definitions(libero_engine PRIVATE
+  LIBERO_VERSION="${PROJECT_VERSION}"
+  LIBERO_DEFAULT_PLUGIN_DIR="${LIBERO_PLUGIN_DIR}"
+  LIBERO_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/libero/plugins")
+
+# The `libero` command.
+file(GLOB LIBERO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(libero ${LIBERO_CLI_SOURCES})
+target_include_directories(libero PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(libero PRIVATE libero::engine libero_warnings CLI11::CLI11 yaml-cpp::yaml-cpp ${OpenCV_LIBS})

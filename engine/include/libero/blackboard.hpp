@@ -1,0 +1,81 @@
+#pragma once
+#include <libero/types.hpp>
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace libero {
+
+// Where a blackboard entry lives. The scope decides what survives a role swap: world, team and
+// robot entries stay; role and subtree entries are reset when the root changes.
+enum class Scope : std::uint8_t { World, Team, Robot, Role, Subtree };
+std::string_view toString(Scope s);
+
+using SlotId = std::uint32_t;
+inline constexpr SlotId kNoSlot = ~SlotId{0};
+
+struct SlotInfo {
+  std::string key;  // fully qualified: "ball_distance", or "Main/Approach/target" for subtree keys
+  ValueType type = ValueType::Any;  // Any: weakly typed, takes the type of its first write
+  Scope scope = Scope::Role;
+  Value initial;  // value after a reset (empty unless a default or literal remap gave one)
+};
+
+// The names and types of one robot's blackboard entries. Programs resolve their keys against it
+// when they are built, so a tick never looks up a string. It only grows: a reload or a role swap
+// that introduces new keys appends slots and every existing SlotId stays valid.
+class BlackboardSchema {
+ public:
+  // The slot for key, created with the given type and scope if it does not exist yet.
+  // Returns kNoSlot if the key exists with a different strong type (a type clash).
+  SlotId declare(const std::string& key, ValueType type, Scope scope);
+  SlotId find(const std::string& key) const;  // kNoSlot when absent
+  const SlotInfo& info(SlotId id) const { return slots_[id]; }
+  SlotInfo& info(SlotId id) { return slots_[id]; }
+  std::size_t size() const { return slots_.size(); }
+  std::vector<std::string> keys() const;
+
+ private:
+  std::vector<SlotInfo> slots_;
+  std::unordered_map<std::string, SlotId> byKey_;
+};
+
+// One robot's blackboard: a flat array of values indexed by SlotId, with a write counter per
+// slot (for SkipUnlessUpdated-style nodes and traces). Reads and writes do no allocation once a
+// string slot has reached its capacity.
+class Blackboard {
+ public:
+  explicit Blackboard(const BlackboardSchema& schema);
+
+  // Grows the value array after the schema gained slots (between ticks only).
+  void sync();
+  // Resets every slot of the given scope to its initial value (a role swap resets Role and Subtree).
+  void resetScope(Scope scope);
+
+  const BlackboardSchema& schema() const { return *schema_; }
+  const Value& value(SlotId id) const { return values_[id]; }
+  bool has(SlotId id) const { return !std::holds_alternative<std::monostate>(values_[id]); }
+  std::uint32_t writeCount(SlotId id) const { return writes_[id]; }
+
+  template <class T>
+  const T* get(SlotId id) const { return std::get_if<T>(&values_[id]); }
+
+  template <class T>
+  void set(SlotId id, T&& v) {
+    using D = std::decay_t<T>;
+    Value& slot = values_[id];
+    if (D* existing = std::get_if<D>(&slot)) *existing = std::forward<T>(v);  // reuses capacity
+    else slot = D(std::forward<T>(v));
+    ++writes_[id];
+  }
+  void setValue(SlotId id, const Value& v);
+
+ private:
+  const BlackboardSchema* schema_;
+  std::vector<Value> values_;
+  std::vector<std::uint32_t> writes_;
+};
+
+}  // namespace libero

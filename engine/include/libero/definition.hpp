@@ -1,0 +1,44 @@
+#pragma once
+#include <libero/error.hpp>
+
+#include <string>
+#include <vector>
+
+namespace libero {
+
+// The one definition model every reader produces and every writer consumes. Readers know
+// syntax only: a definition says which elements and attributes a file holds, with their
+// locations; what they mean is the builder's business. XML and YAML map onto it one to one, so
+// `libero convert` preserves meaning.
+
+struct AttributeDef {
+  std::string name;
+  std::string value;  // as written: "0.5", "{ball}", "ball_distance < 0.5"
+  SourceLocation where;
+};
+
+// One element: a node (`<Sequence>`, `<ApproachBall target="{b}"/>`) or a structural element of
+// a formalism (`<State>`, `<Option>`, `<Transition>`...).
+struct NodeDef {
+  std::string tag;  // element name: node ID in compact form, or "Action"/"SubTree"/"State"/...
+  SourceLocation where;
+  std::vector<AttributeDef> attributes;
+  std::vector<NodeDef> children;
+
+  const AttributeDef* attribute(std::string_view name) const;
+  std::string attributeOr(std::string_view name, std::string fallback = {}) const;
+};
+
+// One file: its top-level definitions (`<BehaviorTree ID>`, `<StateMachine ID>`,
+// `<Arbitrator ID>`, a `<TreeNodesModel>`), includes and main tree.
+struct Document {
+  std::string path;
+  std::string format;      // "xml" or "yaml"
+  std::string mainTree;    // main_tree_to_execute, may be empty
+  SourceLocation mainTreeWhere;
+  std::vector<AttributeDef> rootAttributes;  // other attributes of <root>, kept for round trips
+  std::vector<AttributeDef> includes;  // value = the path as written, where = the include element
+  std::vector<NodeDef> definitions;
+};
+
+}  // namespace libero

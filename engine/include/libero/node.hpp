@@ -1,0 +1,159 @@
+#pragma once
+#include <libero/blackboard.hpp>
+#include <libero/context.hpp>
+#include <libero/error.hpp>
+#include <libero/manifest.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace libero {
+
+class Behavior;
+class Expression;
+
+// What a node is in its program: immutable, shared by every robot that runs the program.
+struct NodeInfo {
+  std::string id;    // the node kind ("Sequence", "ApproachBall", a tree or option ID)
+  std::string name;  // the instance name (defaults to the id)
+  std::string path;  // stable path from the program's root, e.g. "Striker/Attack/ApproachBall"
+  SourceLocation where;
+  std::uint64_t fingerprint = 0;  // hash of this node's own definition (not its children)
+  std::uint32_t index = 0;        // position in the program's node table (pre-order)
+};
+
+// The BehaviorTree.CPP-style pre/post-condition scripts of one node; absent ones are null.
+struct NodeHooks {
+  const Expression* failureIf = nullptr;
+  const Expression* successIf = nullptr;
+  const Expression* skipIf = nullptr;
+  const Expression* whileTrue = nullptr;
+  const Expression* onSuccess = nullptr;
+  const Expression* onFailure = nullptr;
+  const Expression* onHalted = nullptr;
+  const Expression* post = nullptr;
+  bool any() const {
+    return failureIf || successIf || skipIf || whileTrue || onSuccess || onFailure || onHalted || post;
+  }
+};
+
+// A port as resolved by the builder: a literal value or a blackboard slot.
+struct PortBinding {
+  std::string name;
+  PortDirection direction = PortDirection::Input;
+  ValueType type = ValueType::Any;
+  SlotId slot = kNoSlot;  // kNoSlot: literal
+  Value literal;
+};
+
+// A port read at tick time failed (the entry was never written). The node fails.
+class PortError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+template <class T>
+class Input {
+ public:
+  Input() = default;
+  Input(SlotId slot, T literal, const NodeInfo* node, std::string port)
+      : slot_(slot), literal_(std::move(literal)), node_(node), port_(std::move(port)) {}
+  const T& get(const TickContext& ctx) const {
+    if (slot_ == kNoSlot) return literal_;
+    if (const T* v = ctx.blackboard->get<T>(slot_)) return *v;
+    throw PortError(unsetMessage());
+  }
+  // The value, or fallback when the entry has not been written yet.
+  const T& getOr(const TickContext& ctx, const T& fallback) const {
+    if (slot_ == kNoSlot) return literal_;
+    const T* v = ctx.blackboard->get<T>(slot_);
+    return v ? *v : fallback;
+  }
+  bool available(const TickContext& ctx) const { return slot_ == kNoSlot || ctx.blackboard->has(slot_); }
+  SlotId slot() const { return slot_; }
+
+ private:
+  std::string unsetMessage() const {
+    return "input port '" + port_ + "' of " + (node_ ? node_->path : std::string("?")) +
+           " reads a blackboard entry that was never written";
+  }
+  SlotId slot_ = kNoSlot;
+  T literal_{};
+  const NodeInfo* node_ = nullptr;
+  std::string port_;
+};
+
+template <class T>
+class Output {
+ public:
+  Output() = default;
+  explicit Output(SlotId slot) : slot_(slot) {}
+  template <class U>
+  void set(TickContext& ctx, U&& v) const {
+    if (slot_ != kNoSlot) ctx.blackboard->set<T>(slot_, T(std::forward<U>(v)));
+  }
+  bool bound() const { return slot_ != kNoSlot; }
+  SlotId slot() const { return slot_; }
+
+ private:
+  SlotId slot_ = kNoSlot;
+};
+
+template <class T>
+class Param {
+ public:
+  Param() = default;
+  explicit Param(ParamId id) : id_(id) {}
+  const T& get(const TickContext& ctx) const { return ctx.params->get<T>(id_); }
+  ParamId id() const { return id_; }
+
+ private:
+  ParamId id_ = kNoParam;
+};
+
+// What a node kind's factory gets to construct one node of one robot's instance.
+class NodeConfig {
+ public:
+  NodeConfig(const NodeInfo& info, const NodeManifest& manifest, const std::vector<PortBinding>& ports,
+             const ParamTable& params, std::vector<std::unique_ptr<Behavior>> children);
+
+  const NodeInfo& info() const { return info_; }
+  const NodeManifest& manifest() const { return manifest_; }
+  const PortBinding* binding(std::string_view port) const;
+
+  // Typed port handles; the builder has already checked names and types, so a mismatch here
+  // is a programming error in the node kind and throws std::logic_error.
+  template <class T>
+  Input<T> input(const std::string& port) const {
+    const PortBinding& b = require(port, valueTypeOf<T>());
+    T literal{};
+    if (b.slot == kNoSlot) {
+      if (const T* v = std::get_if<T>(&b.literal)) literal = *v;
+    }
+    return Input<T>(b.slot, literal, &info_, port);
+  }
+  template <class T>
+  Output<T> output(const std::string& port) const {
+    return Output<T>(require(port, valueTypeOf<T>()).slot);
+  }
+  template <class T>
+  Param<T> param(const std::string& name) const {
+    ParamId id = params_.find(name);
+    if (id == kNoParam) throw std::logic_error("parameter '" + name + "' is not declared by " + info_.id);
+    return Param<T>(id);
+  }
+  std::vector<std::unique_ptr<Behavior>>& children() { return children_; }
+
+ private:
+  const PortBinding& require(const std::string& port, ValueType type) const;
+  const NodeInfo& info_;
+  const NodeManifest& manifest_;
+  const std::vector<PortBinding>& ports_;
+  const ParamTable& params_;
+  std::vector<std::unique_ptr<Behavior>> children_;
+};
+
+}  // namespace libero

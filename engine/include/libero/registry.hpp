@@ -1,0 +1,46 @@
+#pragma once
+#include <libero/behavior.hpp>
+#include <libero/manifest.hpp>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace libero {
+
+using NodeFactory = std::function<std::unique_ptr<Behavior>(NodeConfig&)>;
+
+struct NodeKind {
+  NodeManifest manifest;
+  NodeFactory factory;
+};
+
+// Every node kind the builder can bind a name to: the engine's built-in nodes and the skills of
+// the loaded plugins (or of a test, registered in-process). The registry outlives every program
+// built from it.
+class Registry {
+ public:
+  // Returns false (and changes nothing) if the id is taken; error says by whom.
+  bool add(NodeManifest manifest, NodeFactory factory, std::string* error = nullptr);
+
+  template <class T>
+  bool addSkill(NodeManifest manifest, std::string* error = nullptr) {
+    return add(std::move(manifest), [](NodeConfig& c) -> std::unique_ptr<Behavior> {
+      return std::make_unique<T>(c);
+    }, error);
+  }
+
+  const NodeKind* find(const std::string& id) const;
+  std::vector<std::string> ids() const;
+  const std::map<std::string, NodeKind>& kinds() const { return kinds_; }
+
+ private:
+  std::map<std::string, NodeKind> kinds_;
+};
+
+// Registers the engine's built-in behaviour-tree nodes (Sequence, Fallback, ...).
+void registerBuiltinNodes(Registry& registry);
+
+}  // namespace libero

@@ -1,0 +1,30 @@
+#include <libero/behavior.hpp>
+#include <libero/expression.hpp>
+#include <libero/node.hpp>
+
+namespace libero {
+
+NodeConfig::NodeConfig(const NodeInfo& info, const NodeManifest& manifest,
+                       const std::vector<PortBinding>& ports, const ParamTable& params,
+                       std::vector<std::unique_ptr<Behavior>> children)
+    : info_(info), manifest_(manifest), ports_(ports), params_(params), children_(std::move(children)) {}
+
+const PortBinding* NodeConfig::binding(std::string_view port) const {
+  for (const auto& b : ports_)
+    if (b.name == port) return &b;
+  return nullptr;
+}
+
+const PortBinding& NodeConfig::require(const std::string& port, ValueType type) const {
+  const PortBinding* b = binding(port);
+  if (!b) throw std::logic_error(info_.id + " asks for port '" + port + "' that its manifest does not declare");
+  if (b->type != type && b->type != ValueType::Any)
+    throw std::logic_error(info_.id + " reads port '" + port + "' as " + std::string(toString(type)) +
+                           " but declares it as " + std::string(toString(b->type)));
+  return *b;
+}
+
+ScriptError::ScriptError(SourceLocation where, const std::string& message)
+    : std::runtime_error(where.str() + ": " + message), where_(std::move(where)) {}
+
+}  // namespace libero

@@ -1,0 +1,7 @@
+# One folder per platform adapter; each has its own CMakeLists.txt and tests.
+file(GLOB children CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(child ${children})
+  if(IS_DIRECTORY ${child} AND EXISTS ${child}/CMakeLists.txt)
+    add_subdirectory(${child})
+  endif()
+endforeach()

@@ -1,0 +1,16 @@
+# Engine unit tests: one executable per engine part (tests/<part>/*.cpp), so a failure names
+# the part and each executable stays quick to build.
+file(GLOB parts CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(part ${parts})
+  if(IS_DIRECTORY ${part})
+    get_filename_component(name ${part} NAME)
+    file(GLOB sources CONFIGURE_DEPENDS ${part}/*.cpp)
+    if(sources)
+      libero_add_test(test_${name} ${sources} LIBS libero::engine)
+      target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${PROJECT_SOURCE_DIR}/tests)
+    endif()
+  endif()
+endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tactics/CMakeLists.txt)
+  add_subdirectory(tactics)
+endif()
