@@ -1,0 +1,14 @@
+#include "cli/session.hpp"
+
+namespace libero::cli {
+
+Session::Session() { registerBuiltinNodes(registry); }
+
+std::shared_ptr<const Program> Session::build(const std::vector<std::string>& files, const std::string& main,
+                                              Diagnostics& diag) {
+  auto docs = readDocuments(files, diag);
+  if (!diag.empty()) return nullptr;
+  return buildProgram(registry, schema, params, docs, main, diag);
+}
+
+}  // namespace libero::cli

@@ -1,0 +1,47 @@
+#pragma once
+#include <libero/behavior.hpp>
+#include <libero/blackboard.hpp>
+#include <libero/definition.hpp>
+#include <libero/error.hpp>
+#include <libero/params.hpp>
+#include <libero/registry.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace libero {
+
+struct ProgramData;
+
+// A built, validated behaviour: every name resolved against the registry, every port bound to a
+// slot or a literal, every script compiled. It never changes after it is built (a reload builds
+// a new one) and any number of robots can run instances of it.
+class Program {
+ public:
+  explicit Program(std::unique_ptr<ProgramData> data);
+  ~Program();
+
+  // A fresh runtime instance of the main behaviour for one robot.
+  std::unique_ptr<Behavior> instantiate() const;
+  // A fresh instance of any top-level definition this program compiled (for tests), or null.
+  std::unique_ptr<Behavior> instantiate(const std::string& definitionId) const;
+
+  const std::string& mainId() const;
+  // Every node, in pre-order of the main behaviour (subtrees expanded).
+  const std::vector<const NodeInfo*>& nodes() const;
+  // Every file the program was built from (main file and includes), for reload watching.
+  const std::vector<std::string>& files() const;
+
+ private:
+  std::unique_ptr<ProgramData> data_;
+};
+
+// Builds the program whose root is `main` (empty: the documents' main tree, or their only
+// definition) from already-read documents. Keys are declared in `schema`, parameters of the
+// skills used in `params`. Returns null and fills `diag` with every problem found.
+std::shared_ptr<const Program> buildProgram(const Registry& registry, BlackboardSchema& schema,
+                                            ParamTable& params, const std::vector<Document>& documents,
+                                            const std::string& main, Diagnostics& diag);
+
+}  // namespace libero

@@ -1,0 +1,78 @@
+#pragma once
+#include "load/build_context.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace libero {
+
+class Builder final : public BuildContext {
+ public:
+  Builder(const Registry& registry, BlackboardSchema& schema, ParamTable& params, Diagnostics& diag);
+
+  void addDocuments(const std::vector<Document>& docs);
+  // Compiles `main` (or the only/main definition); returns the finished program, or null.
+  std::shared_ptr<const Program> build(const std::vector<Document>& docs, const std::string& main);
+
+  Diagnostics& diag() override { return diag_; }
+  const Registry& registry() const override { return registry_; }
+  BlackboardSchema& schema() override { return schema_; }
+  ParamTable& params() override { return params_; }
+  const NodeSpec* compileNode(const NodeDef& def, const std::string& path) override;
+  std::string childPath(const std::string& parentPath, const std::vector<NodeDef>& siblings,
+                        std::size_t i) const override;
+  const NodeSpec* compileReference(const std::string& id, const NodeDef& callSite, const std::string& path) override;
+  const NodeDef* definition(const std::string& id) const override;
+  SlotId key(const std::string& key, ValueType type, const SourceLocation& where) override;
+  SlotId localKey(const std::string& key, ValueType type, const SourceLocation& where) override;
+  void pushScope(const std::string& prefix, std::map<std::string, Remap> remaps, bool autoremap) override;
+  void popScope() override;
+  std::vector<PortBinding> bindPorts(const NodeManifest& manifest, const NodeDef& def,
+                                     const std::vector<std::string>& extraAttributes) override;
+  void expression(const std::string& text, const SourceLocation& where, ExpressionUse use,
+                  const Expression** target) override;
+  void hooks(const NodeDef& def, NodeHooks& hooks) override;
+
+ protected:
+  void fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id, const std::string& path) override;
+  void adopt(std::unique_ptr<NodeSpec> spec) override;
+
+ private:
+  struct ScopeFrame {
+    std::string prefix;
+    std::map<std::string, Remap> remaps;
+    bool autoremap = false;
+  };
+  // A script waiting for the whole program, so that it may read keys declared after it.
+  struct PendingExpression {
+    std::string text;
+    SourceLocation where;
+    ExpressionUse use;
+    const Expression** target;
+    ScriptNames names;
+    std::vector<ScopeFrame> scopes;  // the scope chain where it was written
+  };
+
+  SlotId resolve(std::size_t level, std::string key, ValueType type, const SourceLocation& where, bool create);
+  SlotId literalSlot(const std::string& local, const Remap& remap, ValueType type, const SourceLocation& where);
+  SlotId declareChecked(const std::string& qualified, ValueType type, Scope scope, const SourceLocation& where);
+  void applyModel(const std::string& id, const NodeDef& callSite, std::map<std::string, Remap>& remaps, bool autoremap);
+  void compilePending();
+  std::vector<std::string> definitionIds() const;
+
+  const Registry& registry_;
+  BlackboardSchema& schema_;
+  ParamTable& params_;
+  Diagnostics& diag_;
+  std::unique_ptr<ProgramData> data_;
+  std::map<std::string, const NodeDef*> definitions_;
+  std::map<std::string, const NodeDef*> models_;
+  std::vector<ScopeFrame> scopes_;
+  std::vector<std::string> stack_;  // definitions being compiled, for cycle detection
+  std::map<SlotId, SourceLocation> firstUse_;
+  std::vector<PendingExpression> pending_;
+};
+
+}  // namespace libero

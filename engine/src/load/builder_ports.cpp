@@ -1,0 +1,222 @@
+// Port binding, scripts and the finishing steps of the builder.
+#include "load/builder_impl.hpp"
+
+#include <algorithm>
+#include <set>
+
+namespace libero {
+
+namespace {
+
+bool isPortName(std::string_view name) {
+  return !name.empty() && std::isalpha(static_cast<unsigned char>(name[0]));
+}
+
+std::optional<std::string> referencedKey(const std::string& value, const std::string& portName) {
+  if (value.size() >= 2 && value.front() == '{' && value.back() == '}') {
+    std::string key = value.substr(1, value.size() - 2);
+    return key == "=" ? portName : key;
+  }
+  if (value == "=") return portName;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const NodeDef& def,
+                                            const std::vector<std::string>& extraAttributes) {
+  std::vector<PortBinding> out;
+  for (const auto& a : def.attributes) {
+    if (isReservedAttribute(a.name) || !isPortName(a.name)) continue;
+    if (manifest.port(a.name)) continue;
+    if (std::find(extraAttributes.begin(), extraAttributes.end(), a.name) != extraAttributes.end()) continue;
+    std::vector<std::string> names;
+    for (const auto& p : manifest.ports) names.push_back(p.name);
+    std::string hint = didYouMean(a.name, names);
+    if (hint.empty())
+      hint = names.empty() ? manifest.id + " has no ports" : "ports of " + manifest.id + ": " + [&] {
+        std::string s;
+        for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+        return s;
+      }();
+    diag_.error(a.where, "'" + manifest.id + "' has no port named '" + a.name + "'", hint);
+  }
+  for (const auto& port : manifest.ports) {
+    PortBinding b;
+    b.name = port.name;
+    b.direction = port.direction;
+    b.type = port.type;
+    const AttributeDef* attr = def.attribute(port.name);
+    std::string text;
+    SourceLocation where = def.where;
+    if (attr) {
+      text = attr->value;
+      where = attr->where;
+    } else if (port.defaultValue) {
+      text = *port.defaultValue;
+    } else {
+      diag_.error(def.where, "'" + manifest.id + "' is missing the required port '" + port.name + "' (" +
+                                 std::string(toString(port.type)) + ")",
+                  port.description.empty() ? std::string() : port.description);
+      out.push_back(std::move(b));
+      continue;
+    }
+    if (auto k = referencedKey(text, port.name)) {
+      if (k->empty()) {
+        diag_.error(where, "empty blackboard reference in port '" + port.name + "'");
+      } else {
+        b.slot = key(*k, port.type, where);
+      }
+    } else if (port.direction != PortDirection::Input) {
+      diag_.error(where, "output port '" + port.name + "' of '" + manifest.id + "' needs a blackboard reference",
+                  "write " + port.name + "=\"{" + port.name + "}\"");
+    } else if (auto v = parseLiteral(port.type, text)) {
+      b.literal = std::move(*v);
+    } else {
+      diag_.error(where, "'" + text + "' is not a valid " + std::string(toString(port.type)) + " for port '" +
+                             port.name + "' of '" + manifest.id + "'",
+                  port.type == ValueType::Vec2    ? "write x;y"
+                  : port.type == ValueType::Pose2 ? "write x;y;theta"
+                                                  : std::string());
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+void Builder::expression(const std::string& text, const SourceLocation& where, ExpressionUse use,
+                         const Expression** target) {
+  auto names = data_->scripts->parse(text, use, Dialect::Auto, where, diag_);
+  if (!names) return;
+  // Assignments create their keys now (BT.CPP `:=`), so that later reads resolve.
+  for (const auto& w : names->writes) {
+    if (params_.find(w) != kNoParam) {
+      diag_.error(where, "'" + w + "' is a parameter; scripts cannot assign parameters");
+      return;
+    }
+    key(w, ValueType::Any, where);
+  }
+  pending_.push_back({text, where, use, target, std::move(*names), scopes_});
+}
+
+void Builder::hooks(const NodeDef& def, NodeHooks& h) {
+  struct Hook {
+    const char* name;
+    const Expression** target;
+    ExpressionUse use;
+  };
+  const Hook all[] = {{"_failureIf", &h.failureIf, ExpressionUse::Condition},
+                      {"_successIf", &h.successIf, ExpressionUse::Condition},
+                      {"_skipIf", &h.skipIf, ExpressionUse::Condition},
+                      {"_while", &h.whileTrue, ExpressionUse::Condition},
+                      {"_onSuccess", &h.onSuccess, ExpressionUse::Script},
+                      {"_onFailure", &h.onFailure, ExpressionUse::Script},
+                      {"_onHalted", &h.onHalted, ExpressionUse::Script},
+                      {"_post", &h.post, ExpressionUse::Script}};
+  for (const Hook& hook : all) {
+    if (const AttributeDef* a = def.attribute(hook.name)) {
+      if (a->value.empty()) {
+        diag_.error(a->where, std::string(hook.name) + " is empty; write a condition or remove it");
+        continue;
+      }
+      expression(a->value, a->where, hook.use, hook.target);
+    }
+  }
+}
+
+void Builder::compilePending() {
+  for (auto& p : pending_) {
+    auto saved = std::move(scopes_);
+    scopes_ = p.scopes;
+    std::vector<ResolvedName> resolved;
+    bool ok = true;
+    auto resolveName = [&](const std::string& name, bool write) {
+      ResolvedName r;
+      r.name = name;
+      if (!write) {
+        ParamId pid = params_.find(name);
+        if (pid != kNoParam) {
+          r.kind = ResolvedName::Kind::Param;
+          r.param = pid;
+          r.type = params_.spec(pid).type;
+          resolved.push_back(r);
+          return;
+        }
+      }
+      SlotId slot = resolve(scopes_.size() - 1, name, ValueType::Any, p.where, write);
+      if (slot == kNoSlot) {
+        auto candidates = schema_.keys();
+        for (const auto& n : params_.names()) candidates.push_back(n);
+        diag_.error(p.where, "unknown name '" + name + "' in '" + p.text + "'", didYouMean(name, candidates));
+        ok = false;
+        return;
+      }
+      r.slot = slot;
+      r.type = schema_.info(slot).type;
+      resolved.push_back(r);
+    };
+    for (const auto& n : p.names.reads) resolveName(n, false);
+    for (const auto& n : p.names.writes)
+      if (std::none_of(resolved.begin(), resolved.end(), [&](const ResolvedName& r) { return r.name == n; }))
+        resolveName(n, true);
+    scopes_ = std::move(saved);
+    if (!ok) continue;
+    *p.target = data_->scripts->compile(p.text, p.use, Dialect::Auto, p.where, resolved, diag_);
+  }
+  pending_.clear();
+}
+
+std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs, const std::string& mainName) {
+  addDocuments(docs);
+  std::string main = mainName;
+  if (main.empty()) {
+    for (const auto& d : docs)
+      if (!d.mainTree.empty()) {
+        main = d.mainTree;
+        break;
+      }
+  }
+  if (main.empty()) {
+    if (definitions_.size() == 1) {
+      main = definitions_.begin()->first;
+    } else if (!docs.empty()) {
+      diag_.error({docs.front().path, 1, 1},
+                  definitions_.empty() ? "no behaviour is defined"
+                                       : "several definitions and no main_tree_to_execute: say which one runs");
+      return nullptr;
+    }
+  }
+  const NodeDef* def = definition(main);
+  if (!def) {
+    diag_.error({docs.empty() ? std::string() : docs.front().path, 1, 1}, "main behaviour '" + main + "' is not defined",
+                didYouMean(main, definitionIds()));
+    return nullptr;
+  }
+  data_->mainId = main;
+  data_->root = compileReference(main, *def, main);
+  compilePending();
+  if (!diag_.empty() || !data_->root) return nullptr;
+  // Node table in pre-order of the main behaviour.
+  std::uint32_t index = 0;
+  std::vector<const NodeSpec*> stack{data_->root};
+  while (!stack.empty()) {
+    const NodeSpec* s = stack.back();
+    stack.pop_back();
+    const_cast<NodeSpec*>(s)->info.index = index++;
+    data_->nodes.push_back(&s->info);
+    for (auto it = s->children.rbegin(); it != s->children.rend(); ++it) stack.push_back(*it);
+  }
+  return std::make_shared<const Program>(std::move(data_));
+}
+
+std::shared_ptr<const Program> buildProgram(const Registry& registry, BlackboardSchema& schema, ParamTable& params,
+                                            const std::vector<Document>& documents, const std::string& main,
+                                            Diagnostics& diag) {
+  Diagnostics local;
+  Builder builder(registry, schema, params, local);
+  auto program = builder.build(documents, main);
+  diag.append(local);
+  return program;
+}
+
+}  // namespace libero

@@ -1,0 +1,43 @@
+#include <libero/program.hpp>
+
+#include "load/spec.hpp"
+#include "script/script_compiler.hpp"
+
+namespace libero {
+
+ProgramData::~ProgramData() = default;
+
+std::unique_ptr<Behavior> Instantiator::make(const NodeSpec& spec) const {
+  auto b = spec.create(*this);
+  if (spec.hooks.any()) b->setHooks(&spec.hooks);
+  return b;
+}
+
+std::vector<std::unique_ptr<Behavior>> Instantiator::makeChildren(const NodeSpec& spec) const {
+  std::vector<std::unique_ptr<Behavior>> out;
+  out.reserve(spec.children.size());
+  for (const NodeSpec* c : spec.children) out.push_back(make(*c));
+  return out;
+}
+
+std::unique_ptr<Behavior> KindSpec::create(const Instantiator& in) const {
+  NodeConfig config(info, kind->manifest, ports, in.params(), in.makeChildren(*this));
+  return kind->factory(config);
+}
+
+Program::Program(std::unique_ptr<ProgramData> data) : data_(std::move(data)) {}
+Program::~Program() = default;
+
+std::unique_ptr<Behavior> Program::instantiate() const { return Instantiator(*data_->params).make(*data_->root); }
+
+std::unique_ptr<Behavior> Program::instantiate(const std::string& id) const {
+  auto it = data_->definitions.find(id);
+  if (it == data_->definitions.end()) return nullptr;
+  return Instantiator(*data_->params).make(*it->second);
+}
+
+const std::string& Program::mainId() const { return data_->mainId; }
+const std::vector<const NodeInfo*>& Program::nodes() const { return data_->nodes; }
+const std::vector<std::string>& Program::files() const { return data_->files; }
+
+}  // namespace libero

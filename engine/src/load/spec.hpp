@@ -1,0 +1,61 @@
+#pragma once
+// The inside of a Program: one NodeSpec per node, each knowing how to make its Behavior.
+// Formalisms (tree/, fsm/, bdi/) add their own NodeSpec kinds; KindSpec covers every node
+// kind of the registry (built-in tree nodes and skills).
+#include <libero/behavior.hpp>
+#include <libero/node.hpp>
+#include <libero/params.hpp>
+#include <libero/program.hpp>
+#include <libero/registry.hpp>
+
+#include <deque>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace libero {
+
+class ScriptCompiler;
+struct NodeSpec;
+
+// Makes the runtime objects of one instance.
+class Instantiator {
+ public:
+  explicit Instantiator(const ParamTable& params) : params_(params) {}
+  std::unique_ptr<Behavior> make(const NodeSpec& spec) const;
+  std::vector<std::unique_ptr<Behavior>> makeChildren(const NodeSpec& spec) const;
+  const ParamTable& params() const { return params_; }
+
+ private:
+  const ParamTable& params_;
+};
+
+struct NodeSpec {
+  NodeInfo info;
+  NodeHooks hooks;
+  std::vector<const NodeSpec*> children;
+  virtual ~NodeSpec() = default;
+  virtual std::unique_ptr<Behavior> create(const Instantiator& in) const = 0;
+};
+
+// A node of a registered kind: ports bound, children compiled.
+struct KindSpec : NodeSpec {
+  const NodeKind* kind = nullptr;
+  std::vector<PortBinding> ports;
+  std::unique_ptr<Behavior> create(const Instantiator& in) const override;
+};
+
+struct ProgramData {
+  std::string mainId;
+  const NodeSpec* root = nullptr;
+  std::map<std::string, const NodeSpec*> definitions;  // top-level definitions compiled, by ID
+  std::vector<const NodeInfo*> nodes;
+  std::vector<std::string> files;
+  const ParamTable* params = nullptr;
+  std::unique_ptr<ScriptCompiler> scripts;  // owns every compiled expression
+  std::deque<std::unique_ptr<NodeSpec>> specs;
+  ~ProgramData();
+};
+
+}  // namespace libero

@@ -1,0 +1,107 @@
+#include "support/fixtures.hpp"
+
+namespace libero::test {
+
+namespace {
+
+Journal* gJournal = nullptr;  // the fixture being built; set by Fixture's constructor
+
+// A stateful skill whose results come from the journal's script for its instance name.
+// Ports: an optional `value` input (any) so tests can bind keys.
+class ScriptedAction final : public Skill {
+ public:
+  explicit ScriptedAction(NodeConfig& c) : Skill(c), journal_(gJournal) {}
+
+ private:
+  Status next(const char* what) {
+    journal_->events.push_back(std::string(what) + ":" + info().name);
+    auto& q = journal_->script[info().name];
+    if (q.empty()) return Status::Success;
+    Status s = q.front();
+    if (q.size() > 1) q.pop_front();
+    return s;
+  }
+  Status onStart(TickContext&) override { return next("start"); }
+  Status onRunning(TickContext&) override { return next("run"); }
+  void onHalted(TickContext&) override { journal_->events.push_back("halt:" + info().name); }
+  Journal* journal_;
+};
+
+// A synchronous condition with the same script.
+class ScriptedCondition final : public SyncSkill {
+ public:
+  explicit ScriptedCondition(NodeConfig& c) : SyncSkill(c), journal_(gJournal) {}
+
+ private:
+  Status evaluate(TickContext&) override {
+    journal_->events.push_back("check:" + info().name);
+    auto& q = journal_->script[info().name];
+    if (q.empty()) return Status::Success;
+    Status s = q.front();
+    if (q.size() > 1) q.pop_front();
+    return s;
+  }
+  Journal* journal_;
+};
+
+// Copies its double input to its double output: the leaf of the port tests and benchmarks.
+class CopyValue final : public SyncSkill {
+ public:
+  explicit CopyValue(NodeConfig& c) : SyncSkill(c), in_(c.input<double>("in")), out_(c.output<double>("out")) {}
+
+ private:
+  Status evaluate(TickContext& ctx) override {
+    out_.set(ctx, in_.get(ctx) + 1.0);
+    return Status::Success;
+  }
+  Input<double> in_;
+  Output<double> out_;
+};
+
+}  // namespace
+
+Fixture::Fixture() {
+  gJournal = &journal;
+  registerBuiltinNodes(registry);
+  NodeManifest action{"Action", NodeCategory::Action, "scripted test action", {}, {}, "test", 0, 0};
+  action.id = "Act";
+  action.ports = {inputPort("value", ValueType::Any, "anything", std::string("0"))};
+  registry.addSkill<ScriptedAction>(action);
+  NodeManifest cond{"Check", NodeCategory::Condition, "scripted test condition", {}, {}, "test", 0, 0};
+  registry.addSkill<ScriptedCondition>(cond);
+  NodeManifest copy{"Copy", NodeCategory::Action, "out = in + 1", {}, {}, "test", 0, 0};
+  copy.ports = {inputPort("in", ValueType::Double, "input", std::string("0")),
+                outputPort("out", ValueType::Double, "output", std::string("{out}"))};
+  registry.addSkill<CopyValue>(copy);
+}
+
+bool Fixture::load(const std::string& xml, const std::string& main) {
+  diag = {};
+  Document doc = readXml(xml, "test.xml", diag);
+  if (!diag.empty()) return false;
+  program = buildProgram(registry, schema, params, {doc}, main, diag);
+  if (!program) return false;
+  blackboard = std::make_unique<Blackboard>(schema);
+  values = Parameters(params);
+  root_ = program->instantiate();
+  ctx = TickContext{};
+  ctx.blackboard = blackboard.get();
+  ctx.params = &values;
+  ctx.motion = &motion;
+  ctx.rng = &rng;
+  return true;
+}
+
+Status Fixture::tick() {
+  ctx.wakeUpRequested = false;
+  Status s = root_->tick(ctx);
+  if (isCompleted(s)) root_->reset();  // the driver's rule after a finished root (BT.CPP §1.5)
+  ++ctx.cycle;
+  return s;
+}
+
+void Fixture::script(const std::string& name, std::vector<Status> statuses) {
+  journal.script[name] = std::deque<Status>(statuses.begin(), statuses.end());
+}
+
+}  // namespace libero::test
