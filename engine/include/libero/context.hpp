@@ -3,6 +3,7 @@
 #include <libero/motion.hpp>
 #include <libero/params.hpp>
 #include <libero/trace.hpp>
+#include <libero/world.hpp>
 
 #include <cstdint>
 #include <random>
@@ -20,6 +21,7 @@ struct TickContext {
   const Parameters* params = nullptr;
   MotionCommand* motion = nullptr;  // what the robot does after this tick
   TraceSink* trace = nullptr;       // null when nobody listens
+  const WorldModel* world = nullptr;  // what the robot perceives this cycle (null in pure tests)
   bool wakeUpRequested = false;     // set by yielding nodes (BT.CPP's wake-up signal)
 
   Blackboard& bb() const { return *blackboard; }
