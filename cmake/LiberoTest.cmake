@@ -10,5 +10,5 @@ function(libero_add_test name)
   target_compile_definitions(${name} PRIVATE
     LIBERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LIBERO_PLUGIN_DIR="${LIBERO_PLUGIN_DIR}")
   add_test(NAME ${name} COMMAND ${name} --reporter compact --use-colour no)
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "LIBERO_PLUGIN_DIR=${LIBERO_PLUGIN_DIR}")
+  set_tests_properties(${name} PROPERTIES LABELS unit)
 endfunction()

@@ -1,8 +1,14 @@
 #include "cli/session.hpp"
 
+#include <libero/world_keys.hpp>
+
 namespace libero::cli {
 
-Session::Session() { registerBuiltinNodes(registry); }
+Session::Session() {
+  registerBuiltinNodes(registry);
+  // Every robot has the world keys; declaring them first lets scripts read them.
+  declareWorldKeys(schema);
+}
 
 std::shared_ptr<const Program> Session::build(const std::vector<std::string>& files, const std::string& main,
                                               Diagnostics& diag) {

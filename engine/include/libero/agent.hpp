@@ -1,0 +1,61 @@
+#pragma once
+#include <libero/behavior.hpp>
+#include <libero/blackboard.hpp>
+#include <libero/params.hpp>
+#include <libero/program.hpp>
+#include <libero/world_keys.hpp>
+
+#include <functional>
+#include <memory>
+#include <random>
+
+namespace libero {
+
+// One robot's runtime: its blackboard, composed parameters, motion command, random source and
+// the instance of the program its role runs. The tick of DESIGN.md: sense (world -> world
+// scope) -> parameters -> tick the root -> the command is ready for the platform.
+class Agent {
+ public:
+  Agent(BlackboardSchema& schema, ParamTable& params, std::uint64_t seed);
+
+  // Runs `program` from the next tick on. Only between ticks: the old root is halted (every
+  // running node halted, the motion command stopped), role and subtree entries are reset, world,
+  // team and robot entries stay.
+  void setProgram(std::shared_ptr<const Program> program);
+  // Replaces the program keeping the runtime state of unchanged nodes (hot reload; see
+  // docs/reload.md). Returns the number of nodes whose state was carried over.
+  std::size_t reloadProgram(std::shared_ptr<const Program> program);
+
+  // Called before the root is ticked, after the world was written: the director and tuners
+  // compose parameters here.
+  std::function<void(Agent&, TickContext&)> beforeTick;
+
+  // One tick at platform time `time` (seconds). `world` may be null (pure blackboard tests).
+  Status tick(double time, const WorldModel* world, TraceSink* trace = nullptr);
+
+  const MotionCommand& command() const { return motion_; }
+  Blackboard& blackboard() { return blackboard_; }
+  Parameters& parameters() { return values_; }
+  Behavior* root() { return root_.get(); }
+  const std::shared_ptr<const Program>& program() const { return program_; }
+  std::uint64_t cycle() const { return cycle_; }
+  std::mt19937_64& rng() { return rng_; }
+
+ private:
+  TickContext context(double time, const WorldModel* world, TraceSink* trace);
+
+  BlackboardSchema& schema_;
+  ParamTable& params_;
+  WorldSlots world_;
+  Blackboard blackboard_;
+  Parameters values_;
+  MotionCommand motion_;
+  std::mt19937_64 rng_;
+  std::shared_ptr<const Program> program_;
+  std::unique_ptr<Behavior> root_;
+  std::uint64_t cycle_ = 0;
+  double lastTime_ = 0;
+  bool started_ = false;
+};
+
+}  // namespace libero

@@ -1,0 +1,71 @@
+#include <libero/agent.hpp>
+
+#include "reload/adopt.hpp"
+
+namespace libero {
+
+Agent::Agent(BlackboardSchema& schema, ParamTable& params, std::uint64_t seed)
+    : schema_(schema), params_(params), world_(declareWorldKeys(schema)), blackboard_(schema), values_(params),
+      rng_(seed) {}
+
+TickContext Agent::context(double time, const WorldModel* world, TraceSink* trace) {
+  TickContext ctx;
+  ctx.time = time;
+  ctx.dt = started_ ? time - lastTime_ : 0.0;
+  ctx.cycle = cycle_;
+  ctx.rng = &rng_;
+  ctx.blackboard = &blackboard_;
+  ctx.params = &values_;
+  ctx.motion = &motion_;
+  ctx.trace = trace;
+  ctx.world = world;
+  return ctx;
+}
+
+void Agent::setProgram(std::shared_ptr<const Program> program) {
+  if (root_) {
+    TickContext ctx = context(lastTime_, nullptr, nullptr);
+    if (root_->status() == Status::Running) root_->halt(ctx);
+    motion_.clear();
+    motion_.stop();
+  }
+  blackboard_.sync();
+  blackboard_.resetScope(Scope::Role);
+  blackboard_.resetScope(Scope::Subtree);
+  values_.resize(params_);
+  program_ = std::move(program);
+  root_ = program_ ? program_->instantiate() : nullptr;
+}
+
+std::size_t Agent::reloadProgram(std::shared_ptr<const Program> program) {
+  blackboard_.sync();
+  values_.resize(params_);
+  auto fresh = program->instantiate();
+  std::size_t kept = 0;
+  if (root_) {
+    TickContext ctx = context(lastTime_, nullptr, nullptr);
+    kept = adoptUnchanged(*root_, *fresh, ctx);
+  }
+  program_ = std::move(program);
+  root_ = std::move(fresh);
+  return kept;
+}
+
+Status Agent::tick(double time, const WorldModel* world, TraceSink* trace) {
+  blackboard_.sync();
+  TickContext ctx = context(time, world, trace);
+  if (world) writeWorld(blackboard_, world_, *world);
+  if (beforeTick) beforeTick(*this, ctx);
+  motion_.clear();
+  Status s = Status::Idle;
+  if (root_) {
+    s = root_->tick(ctx);
+    if (isCompleted(s)) root_->reset();  // the next tick starts a fresh activation
+  }
+  lastTime_ = time;
+  started_ = true;
+  ++cycle_;
+  return s;
+}
+
+}  // namespace libero
