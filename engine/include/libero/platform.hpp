@@ -8,6 +8,30 @@
 
 namespace libero {
 
+// Ground truth of a simulated match, for pictures and statistics. A real robot's platform has
+// none (Platform::view returns false).
+struct FieldView {
+  struct Robot {
+    int team = 0, number = 1;
+    Pose2 pose;
+    bool fallen = false, penalized = false;
+  };
+  struct Event {
+    enum class Kind : std::uint8_t { Goal, Kick, Fall, Penalty, BallOut } kind = Kind::Kick;
+    int team = 0, number = 0;  // who kicked / fell / was penalized; for a goal, the team that scored
+  };
+  double time = 0;
+  GameState gameState = GameState::Initial;
+  int half = 1;
+  int score[2] = {0, 0};
+  double timeLeft = 0;
+  Vec2 ball{0, 0}, ballVelocity{0, 0};
+  std::vector<Robot> robots;
+  std::vector<Event> events;  // what happened during the last step
+  double fieldLength = 9.0, fieldWidth = 6.0, goalWidth = 1.5, penaltyAreaLength = 1.65,
+         penaltyAreaWidth = 4.0, centreCircleRadius = 0.75;
+};
+
 // A robot or simulator seen through one interface: it turns each robot into world input and
 // executes motion commands. Platform adapters are plugins (platforms/<name>/); sim2d is the
 // embedded default. The engine loop per cycle and robot: sense -> director and tuners -> tick
@@ -35,6 +59,11 @@ class Platform {
   virtual void step() = 0;
   // True when the match is over (the game controller reached Finished).
   virtual bool finished() const = 0;
+  // Ground truth for pictures and statistics; false when the platform has none.
+  virtual bool view(FieldView& out) const {
+    (void)out;
+    return false;
+  }
 };
 
 }  // namespace libero

@@ -1,0 +1,166 @@
+#include <libero/roles.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <set>
+
+namespace libero {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+SourceLocation at(const std::string& path, const YAML::Node& n) {
+  return {path, n.Mark().line + 1, n.Mark().column + 1};
+}
+
+bool loadYaml(const std::string& path, YAML::Node& out, Diagnostics& diag) {
+  try {
+    out = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    diag.error({path, 0, 0}, "cannot open file");
+    return false;
+  } catch (const YAML::Exception& e) {
+    diag.error({path, e.mark.line + 1, e.mark.column + 1}, "malformed YAML: " + e.msg);
+    return false;
+  }
+  if (!out.IsMap()) {
+    diag.error(at(path, out), "expected a map of settings");
+    return false;
+  }
+  return true;
+}
+
+std::string resolve(const std::string& base, const std::string& rel) {
+  fs::path p = rel;
+  if (p.is_relative()) p = fs::path(base).parent_path() / p;
+  return p.lexically_normal().string();
+}
+
+bool scalar(const std::string& path, const YAML::Node& n, const std::string& key, std::string& out, Diagnostics& diag) {
+  if (!n.IsScalar()) {
+    diag.error(at(path, n), "'" + key + "' must be a single value");
+    return false;
+  }
+  out = n.as<std::string>();
+  return true;
+}
+
+}  // namespace
+
+bool loadRole(const std::string& path, RoleDef& role, Diagnostics& diag) {
+  const std::size_t before = diag.size();
+  YAML::Node root;
+  if (!loadYaml(path, root, diag)) return false;
+  role.path = path;
+  role.where = at(path, root);
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "role") scalar(path, kv.second, key, role.name, diag);
+    else if (key == "main") scalar(path, kv.second, key, role.main, diag);
+    else if (key == "behavior" || key == "behaviour") {
+      std::string rel;
+      if (scalar(path, kv.second, key, rel, diag)) {
+        role.behavior = resolve(path, rel);
+        if (!fs::exists(role.behavior))
+          diag.error(at(path, kv.second), "behaviour file '" + role.behavior + "' does not exist");
+      }
+    } else if (key == "params") {
+      if (!kv.second.IsMap()) {
+        diag.error(at(path, kv.second), "'params' maps parameter names to values");
+        continue;
+      }
+      for (const auto& p : kv.second) {
+        std::string value;
+        if (scalar(path, p.second, p.first.as<std::string>(), value, diag))
+          role.params[p.first.as<std::string>()] = {value, at(path, p.second)};
+      }
+    } else {
+      diag.error(at(path, kv.first), "unknown role setting '" + key + "'",
+                 didYouMean(key, {"role", "behavior", "main", "params"}));
+    }
+  }
+  if (role.behavior.empty() && diag.size() == before) diag.error(role.where, "a role needs 'behavior: FILE'");
+  if (role.name.empty()) role.name = fs::path(path).stem().string();
+  return diag.size() == before;
+}
+
+bool loadTeam(const std::string& path, TeamDef& team, Diagnostics& diag) {
+  const std::size_t before = diag.size();
+  YAML::Node root;
+  if (!loadYaml(path, root, diag)) return false;
+  team.path = path;
+  static const std::set<std::string> rules = {"fixed", "dynamic_striker", "captain", "zones"};
+  YAML::Node robots;
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "team") scalar(path, kv.second, key, team.name, diag);
+    else if (key == "tactics") {
+      std::string rel;
+      if (scalar(path, kv.second, key, rel, diag)) team.tactics = resolve(path, rel);
+    } else if (key == "assignment") {
+      team.assignmentWhere = at(path, kv.second);
+      if (kv.second.IsMap()) {
+        for (const auto& o : kv.second) {
+          std::string k = o.first.as<std::string>();
+          if (k == "rule") team.assignment = o.second.as<std::string>();
+          else team.assignmentOptions[k] = o.second.as<std::string>();
+        }
+      } else {
+        scalar(path, kv.second, key, team.assignment, diag);
+      }
+      if (!rules.count(team.assignment))
+        diag.error(team.assignmentWhere, "unknown assignment rule '" + team.assignment + "'",
+                   didYouMean(team.assignment, {rules.begin(), rules.end()}));
+    } else if (key == "roles") {
+      if (!kv.second.IsMap()) {
+        diag.error(at(path, kv.second), "'roles' maps role names to role files");
+        continue;
+      }
+      for (const auto& r : kv.second) {
+        RoleDef role;
+        std::string rel;
+        if (!scalar(path, r.second, r.first.as<std::string>(), rel, diag)) continue;
+        std::string file = resolve(path, rel);
+        if (!fs::exists(file)) {
+          diag.error(at(path, r.second), "role file '" + file + "' does not exist");
+          continue;
+        }
+        if (loadRole(file, role, diag)) team.roles[r.first.as<std::string>()] = std::move(role);
+      }
+    } else if (key == "robots") {
+      robots = kv.second;
+    } else {
+      diag.error(at(path, kv.first), "unknown team setting '" + key + "'",
+                 didYouMean(key, {"team", "roles", "tactics", "assignment", "robots"}));
+    }
+  }
+  if (!robots || !robots.IsSequence() || robots.size() == 0 || robots.size() > 7) {
+    diag.error(at(path, robots ? robots : root), "'robots' must list 1 to 7 robots");
+  } else {
+    std::set<int> numbers;
+    for (const auto& r : robots) {
+      TeamDef::Robot robot;
+      robot.where = at(path, r);
+      if (!r.IsMap() || !r["number"] || !r["role"]) {
+        diag.error(robot.where, "a robot is {number: N, role: NAME}");
+        continue;
+      }
+      robot.number = r["number"].as<int>(0);
+      robot.role = r["role"].as<std::string>();
+      if (robot.number < 1 || !numbers.insert(robot.number).second)
+        diag.error(robot.where, "robot numbers must be distinct and start at 1");
+      if (!team.roles.count(robot.role)) {
+        std::vector<std::string> names;
+        for (const auto& [n, def] : team.roles) names.push_back(n);
+        diag.error(at(path, r["role"]), "unknown role '" + robot.role + "'", didYouMean(robot.role, names));
+      }
+      team.robots.push_back(robot);
+    }
+  }
+  if (team.name.empty()) team.name = fs::path(path).stem().string();
+  return diag.size() == before;
+}
+
+}  // namespace libero
