@@ -1,0 +1,80 @@
+#pragma once
+// A team of agents on a platform, and a match: the engine loop of DESIGN.md for every robot.
+#include <libero/agent.hpp>
+#include <libero/platform.hpp>
+#include <libero/program.hpp>
+#include <libero/registry.hpp>
+#include <libero/roles.hpp>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace libero {
+
+// One robot of a team at run time.
+struct TeamRobot {
+  int number = 1;
+  std::string role;  // key into TeamDef::roles
+  std::unique_ptr<Agent> agent;
+  WorldModel world;  // what it perceived this cycle
+  std::string pendingRole;  // a swap requested for the next tick boundary
+};
+
+// A team's programs (one per role, shared by every robot that plays it), its blackboard schema
+// and parameter table, and its robots.
+class TeamRuntime {
+ public:
+  TeamRuntime(int side, TeamDef def, const Registry& registry);
+  // Builds every role's program and the robots' agents (their random sources derive from
+  // `seed`); false with diagnostics when any fails (nothing is half-built).
+  bool build(Diagnostics& diag, std::uint64_t seed = 1);
+
+  int side() const { return side_; }
+  const TeamDef& def() const { return def_; }
+  std::vector<TeamRobot>& robots() { return robots_; }
+  TeamRobot* robot(int number);
+  std::shared_ptr<const Program> program(const std::string& role) const;
+
+  // Requests a role swap; it happens at the next tick boundary (the old root is halted, the
+  // new one starts; world, team and robot entries stay). False for an unknown role.
+  bool requestRole(int number, const std::string& role);
+  // Applies pending swaps. Called by the match between ticks.
+  void applyPendingRoles();
+
+  BlackboardSchema& schema() { return schema_; }
+  ParamTable& params() { return params_; }
+  // Replaces a role's program (hot reload); robots playing it keep unchanged nodes' state.
+  void replaceProgram(const std::string& role, std::shared_ptr<const Program> program);
+
+ private:
+  int side_;
+  TeamDef def_;
+  const Registry& registry_;
+  BlackboardSchema schema_;
+  ParamTable params_;
+  std::map<std::string, std::shared_ptr<const Program>> programs_;
+  std::vector<TeamRobot> robots_;
+};
+
+// Runs teams on a platform, one cycle at a time: for each robot sense -> tick -> act, then one
+// platform step. Role swaps requested during a cycle apply before the next one.
+class Match {
+ public:
+  Match(Platform& platform, std::vector<TeamRuntime*> teams);
+  void cycle(TraceSink* trace = nullptr);
+  bool finished() const { return platform_.finished(); }
+  Platform& platform() { return platform_; }
+  std::vector<TeamRuntime*>& teams() { return teams_; }
+
+  // Called after every robot's tick (statistics, team messages, role assignment).
+  std::function<void(TeamRuntime&, TeamRobot&)> afterTick;
+
+ private:
+  Platform& platform_;
+  std::vector<TeamRuntime*> teams_;
+};
+
+}  // namespace libero

@@ -1,0 +1,86 @@
+#include <libero/loader.hpp>
+#include <libero/match.hpp>
+#include <libero/world_keys.hpp>
+
+namespace libero {
+
+TeamRuntime::TeamRuntime(int side, TeamDef def, const Registry& registry)
+    : side_(side), def_(std::move(def)), registry_(registry) {
+  declareWorldKeys(schema_);
+}
+
+bool TeamRuntime::build(Diagnostics& diag, std::uint64_t matchSeed) {
+  const std::size_t before = diag.size();
+  std::map<std::string, std::shared_ptr<const Program>> built;
+  for (const auto& [key, role] : def_.roles) {
+    auto docs = readDocuments({role.behavior}, diag);
+    if (diag.size() != before) continue;
+    if (auto p = buildProgram(registry_, schema_, params_, docs, role.main, diag)) built[key] = p;
+  }
+  if (diag.size() != before) return false;
+  programs_ = std::move(built);
+  robots_.clear();
+  const std::uint64_t seed = matchSeed * 1000003u + 7919u * static_cast<std::uint64_t>(side_ + 1);
+  for (const auto& r : def_.robots) {
+    TeamRobot robot;
+    robot.number = r.number;
+    robot.role = r.role;
+    robot.agent = std::make_unique<Agent>(schema_, params_, seed + static_cast<std::uint64_t>(r.number));
+    robot.agent->setProgram(programs_.at(r.role));
+    robots_.push_back(std::move(robot));
+  }
+  return true;
+}
+
+TeamRobot* TeamRuntime::robot(int number) {
+  for (auto& r : robots_)
+    if (r.number == number) return &r;
+  return nullptr;
+}
+
+std::shared_ptr<const Program> TeamRuntime::program(const std::string& role) const {
+  auto it = programs_.find(role);
+  return it == programs_.end() ? nullptr : it->second;
+}
+
+bool TeamRuntime::requestRole(int number, const std::string& role) {
+  TeamRobot* r = robot(number);
+  if (!r || !programs_.count(role)) return false;
+  r->pendingRole = role;
+  return true;
+}
+
+void TeamRuntime::applyPendingRoles() {
+  for (auto& r : robots_) {
+    if (r.pendingRole.empty()) continue;
+    if (r.pendingRole != r.role) {
+      r.role = r.pendingRole;
+      r.agent->setProgram(programs_.at(r.role));
+    }
+    r.pendingRole.clear();
+  }
+}
+
+void TeamRuntime::replaceProgram(const std::string& role, std::shared_ptr<const Program> program) {
+  programs_[role] = program;
+  for (auto& r : robots_)
+    if (r.role == role) r.agent->reloadProgram(program);
+}
+
+Match::Match(Platform& platform, std::vector<TeamRuntime*> teams) : platform_(platform), teams_(std::move(teams)) {}
+
+void Match::cycle(TraceSink* trace) {
+  for (TeamRuntime* team : teams_) team->applyPendingRoles();
+  for (TeamRuntime* team : teams_) {
+    for (auto& robot : team->robots()) {
+      Platform::RobotId id{team->side(), robot.number};
+      platform_.sense(id, robot.world);
+      robot.agent->tick(robot.world.time, &robot.world, trace);
+      platform_.act(id, robot.agent->command());
+      if (afterTick) afterTick(*team, robot);
+    }
+  }
+  platform_.step();
+}
+
+}  // namespace libero
