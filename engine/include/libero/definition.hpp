@@ -36,7 +36,7 @@ struct Document {
   std::string format;      // "xml" or "yaml"
   std::string mainTree;    // main_tree_to_execute, may be empty
   SourceLocation mainTreeWhere;
-  std::vector<AttributeDef> rootAttributes;  // other attributes of <root>, kept for round trips
+  std::vector<AttributeDef> rootAttributes;  // other attributes of <root> (not BTCPP_format), kept for round trips
   std::vector<AttributeDef> includes;  // value = the path as written, where = the include element
   std::vector<NodeDef> definitions;
 };
