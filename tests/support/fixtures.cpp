@@ -58,6 +58,16 @@ class CopyValue final : public SyncSkill {
   Output<double> out_;
 };
 
+// A leaf with one port of every value type, for the builder's port and literal tests; it
+// only succeeds.
+class TypedPorts final : public SyncSkill {
+ public:
+  explicit TypedPorts(NodeConfig& c) : SyncSkill(c) {}
+
+ private:
+  Status evaluate(TickContext&) override { return Status::Success; }
+};
+
 }  // namespace
 
 Fixture::Fixture() {
@@ -73,6 +83,18 @@ Fixture::Fixture() {
   copy.ports = {inputPort("in", ValueType::Double, "input", std::string("0")),
                 outputPort("out", ValueType::Double, "output", std::string("{out}"))};
   registry.addSkill<CopyValue>(copy);
+  // Move: `speed` is required; the others have defaults. Locate: a required output.
+  NodeManifest move{"Move", NodeCategory::Action, "typed ports", {}, {}, "test", 0, 0};
+  move.ports = {inputPort("speed", ValueType::Double, "m/s"),
+                inputPort("target", ValueType::Vec2, "where", std::string("0;0")),
+                inputPort("pose", ValueType::Pose2, "final pose", std::string("0;0;0")),
+                inputPort("fast", ValueType::Bool, "hurry", std::string("false")),
+                inputPort("count", ValueType::Int, "repeats", std::string("1")),
+                inputPort("label", ValueType::String, "text", std::string(""))};
+  registry.addSkill<TypedPorts>(move);
+  NodeManifest locate{"Locate", NodeCategory::Condition, "writes a position", {}, {}, "test", 0, 0};
+  locate.ports = {outputPort("where", ValueType::Vec2, "found position")};
+  registry.addSkill<TypedPorts>(locate);
 }
 
 bool Fixture::load(const std::string& xml, const std::string& main) {

@@ -32,9 +32,8 @@ std::optional<std::string> referencedKey(const std::string& value, const std::st
 }  // namespace
 
 bool isHookAttribute(std::string_view name) {
-  static const std::set<std::string_view> names = {"_failureIf", "_successIf", "_skipIf",
-                                                   "_while",     "_onSuccess", "_onFailure",
-                                                   "_onHalted",  "_post"};
+  static const std::set<std::string_view> names = {"_failureIf", "_successIf", "_skipIf", "_while",
+                                                   "_onSuccess", "_onFailure", "_onHalted", "_post"};
   return names.count(name) > 0;
 }
 
@@ -44,20 +43,14 @@ bool isReservedAttribute(std::string_view name) {
 
 // ---------------------------------------------------------------------------------------------
 
-Builder::Builder(const Registry& registry, BlackboardSchema& schema, ParamTable& params,
-                 Diagnostics& diag)
-    : registry_(registry),
-      schema_(schema),
-      params_(params),
-      diag_(diag),
-      data_(std::make_unique<ProgramData>()) {
+Builder::Builder(const Registry& registry, BlackboardSchema& schema, ParamTable& params, Diagnostics& diag)
+    : registry_(registry), schema_(schema), params_(params), diag_(diag), data_(std::make_unique<ProgramData>()) {
   data_->scripts = makeLuaScriptCompiler();
   data_->params = &params_;
   scopes_.push_back({"", {}, false});
 }
 
-void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id,
-                       const std::string& path) {
+void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id, const std::string& path) {
   spec.info.id = id;
   spec.info.name = def.attributeOr("name", id);
   spec.info.path = path;
@@ -81,8 +74,8 @@ const NodeDef* Builder::definition(const std::string& id) const {
 std::string Builder::childPath(const std::string& parentPath, const std::vector<NodeDef>& siblings,
                                std::size_t i) const {
   auto nameOf = [](const NodeDef& d) {
-    std::string id = d.tag == "SubTree" || d.tag == "Action" || d.tag == "Condition" ||
-                             d.tag == "Control" || d.tag == "Decorator"
+    std::string id = d.tag == "SubTree" || d.tag == "Action" || d.tag == "Condition" || d.tag == "Control" ||
+                             d.tag == "Decorator"
                          ? d.attributeOr("ID", d.tag)
                          : d.tag;
     return d.attributeOr("name", id);
@@ -122,8 +115,7 @@ void Builder::addDocuments(const std::vector<Document>& docs) {
         continue;
       }
       if (registry_.find(id->value)) {
-        diag_.error(id->where,
-                    "definition ID '" + id->value + "' is already the name of a registered node");
+        diag_.error(id->where, "definition ID '" + id->value + "' is already the name of a registered node");
         continue;
       }
       auto [it, inserted] = definitions_.emplace(id->value, &def);
@@ -150,16 +142,14 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
       diag_.error(def.where, "<SubTree> needs an ID attribute naming the tree to run");
       return nullptr;
     }
-    if (!def.children.empty())
-      diag_.error(def.children.front().where, "<SubTree> takes no children");
+    if (!def.children.empty()) diag_.error(def.children.front().where, "<SubTree> takes no children");
     const NodeSpec* spec = compileReference(id->value, def, path);
     // Its own pre/post-conditions run in the caller's scope (BT.CPP §5).
     if (spec) hooks(def, const_cast<NodeSpec*>(spec)->hooks);
     return spec;
   }
   std::string id = def.tag;
-  const bool explicitForm = def.tag == "Action" || def.tag == "Condition" || def.tag == "Control" ||
-                            def.tag == "Decorator";
+  const bool explicitForm = def.tag == "Action" || def.tag == "Condition" || def.tag == "Control" || def.tag == "Decorator";
   if (explicitForm) {
     const AttributeDef* a = def.attribute("ID");
     if (!a) {
@@ -168,9 +158,8 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
     }
     id = a->value;
   } else if (const AttributeDef* a = def.attribute("ID")) {
-    diag_.error(a->where, "<" + def.tag +
-                              "> is already a node ID; an ID attribute is only allowed on "
-                              "<Action>, <Condition>, <Control>, <Decorator> and <SubTree>");
+    diag_.error(a->where, "<" + def.tag + "> is already a node ID; an ID attribute is only allowed on "
+                          "<Action>, <Condition>, <Control>, <Decorator> and <SubTree>");
   }
   const NodeKind* kind = registry_.find(id);
   if (!kind) {
@@ -189,31 +178,27 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
   if (n < m.minChildren || (m.maxChildren >= 0 && n > m.maxChildren)) {
     std::string expected = m.maxChildren == 0   ? "no children"
                            : m.maxChildren == 1 ? "exactly 1 child"
-                           : m.maxChildren < 0  ? "at least " + std::to_string(m.minChildren) +
-                                                     " child" + (m.minChildren == 1 ? "" : "ren")
-                                               : std::to_string(m.minChildren) + " to " +
-                                                     std::to_string(m.maxChildren) + " children";
-    diag_.error(def.where, std::string(toString(m.category)) + " '" + id + "' takes " + expected +
-                               ", found " + std::to_string(n));
+                           : m.maxChildren < 0  ? "at least " + std::to_string(m.minChildren) + " child" +
+                                                     (m.minChildren == 1 ? "" : "ren")
+                                                : std::to_string(m.minChildren) + " to " + std::to_string(m.maxChildren) + " children";
+    diag_.error(def.where, std::string(toString(m.category)) + " '" + id + "' takes " + expected + ", found " +
+                               std::to_string(n));
   }
   auto* spec = makeSpec<KindSpec>(def, id, path);
   spec->kind = kind;
   spec->ports = bindPorts(m, def, {});
   for (const auto& p : m.params) {
     if (params_.declare(p) == kNoParam)
-      diag_.error(def.where, "parameter '" + p.name + "' of " + id +
-                                 " clashes in type with another declaration");
+      diag_.error(def.where, "parameter '" + p.name + "' of " + id + " clashes in type with another declaration");
   }
   hooks(def, spec->hooks);
   for (std::size_t i = 0; i < def.children.size(); ++i) {
-    if (const NodeSpec* c = compileNode(def.children[i], childPath(path, def.children, i)))
-      spec->children.push_back(c);
+    if (const NodeSpec* c = compileNode(def.children[i], childPath(path, def.children, i))) spec->children.push_back(c);
   }
   return spec;
 }
 
-const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& callSite,
-                                          const std::string& path) {
+const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& callSite, const std::string& path) {
   const NodeDef* def = definition(id);
   if (!def) {
     diag_.error(callSite.where, "unknown tree '" + id + "'", didYouMean(id, definitionIds()));
@@ -221,8 +206,7 @@ const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& 
   }
   if (std::find(stack_.begin(), stack_.end(), id) != stack_.end()) {
     std::string cycle;
-    for (auto it = std::find(stack_.begin(), stack_.end(), id); it != stack_.end(); ++it)
-      cycle += *it + " -> ";
+    for (auto it = std::find(stack_.begin(), stack_.end(), id); it != stack_.end(); ++it) cycle += *it + " -> ";
     diag_.error(callSite.where, "cyclic reference: " + cycle + id);
     return nullptr;
   }
@@ -238,10 +222,8 @@ const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& 
     if (isReservedAttribute(a.name) || !isPortName(a.name)) continue;
     Remap r;
     r.where = a.where;
-    if (auto key = referencedKey(a.value, a.name))
-      r.parentKey = *key;
-    else
-      r.literal = a.value, r.isLiteral = true;
+    if (auto key = referencedKey(a.value, a.name)) r.parentKey = *key;
+    else r.literal = a.value, r.isLiteral = true;
     remaps[a.name] = r;
   }
   if (&callSite != def) applyModel(id, callSite, remaps, autoremap);
@@ -258,8 +240,8 @@ const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& 
 }
 
 // TreeNodesModel SubTree entries: defaults for absent ports, and mandatory ports.
-void Builder::applyModel(const std::string& id, const NodeDef& callSite,
-                         std::map<std::string, Remap>& remaps, bool autoremap) {
+void Builder::applyModel(const std::string& id, const NodeDef& callSite, std::map<std::string, Remap>& remaps,
+                         bool autoremap) {
   auto it = models_.find(id);
   if (it == models_.end() || autoremap) return;
   for (const auto& port : it->second->children) {
@@ -267,49 +249,41 @@ void Builder::applyModel(const std::string& id, const NodeDef& callSite,
     if (name.empty() || remaps.count(name)) continue;
     const AttributeDef* def = port.attribute("default");
     if (!def) {
-      diag_.error(callSite.where,
-                  "<SubTree ID=\"" + id + "\"> is missing the mandatory port '" + name + "'",
+      diag_.error(callSite.where, "<SubTree ID=\"" + id + "\"> is missing the mandatory port '" + name + "'",
                   "declared in the TreeNodesModel at " + port.where.str());
       continue;
     }
     Remap r;
     r.where = def->where;
-    if (auto key = referencedKey(def->value, name))
-      r.parentKey = *key;
-    else
-      r.literal = def->value, r.isLiteral = true;
+    if (auto key = referencedKey(def->value, name)) r.parentKey = *key;
+    else r.literal = def->value, r.isLiteral = true;
     remaps[name] = r;
   }
 }
 
 // ---- blackboard scopes ------------------------------------------------------------------------
 
-void Builder::pushScope(const std::string& prefix, std::map<std::string, Remap> remaps,
-                        bool autoremap) {
+void Builder::pushScope(const std::string& prefix, std::map<std::string, Remap> remaps, bool autoremap) {
   scopes_.push_back({prefix, std::move(remaps), autoremap});
 }
 
 void Builder::popScope() { scopes_.pop_back(); }
 
-SlotId Builder::declareChecked(const std::string& qualified, ValueType type, Scope scope,
-                               const SourceLocation& where) {
+SlotId Builder::declareChecked(const std::string& qualified, ValueType type, Scope scope, const SourceLocation& where) {
   SlotId id = schema_.declare(qualified, type, scope);
   if (id == kNoSlot) {
     SlotId existing = schema_.find(qualified);
     auto first = firstUse_.find(existing);
-    diag_.error(
-        where,
-        "blackboard entry '" + qualified + "' is used here as " + std::string(toString(type)) +
-            " but it is a " + std::string(toString(schema_.info(existing).type)) + " entry",
-        first != firstUse_.end() ? "first declared at " + first->second.str() : std::string());
+    diag_.error(where, "blackboard entry '" + qualified + "' is used here as " + std::string(toString(type)) +
+                           " but it is a " + std::string(toString(schema_.info(existing).type)) + " entry",
+                first != firstUse_.end() ? "first declared at " + first->second.str() : std::string());
     return kNoSlot;
   }
   firstUse_.emplace(id, where);
   return id;
 }
 
-SlotId Builder::resolve(std::size_t level, std::string key, ValueType type,
-                        const SourceLocation& where, bool create) {
+SlotId Builder::resolve(std::size_t level, std::string key, ValueType type, const SourceLocation& where, bool create) {
   if (!key.empty() && key[0] == '@') {
     level = 0;
     key = key.substr(1);
@@ -318,8 +292,7 @@ SlotId Builder::resolve(std::size_t level, std::string key, ValueType type,
     const ScopeFrame& f = scopes_[level];
     if (level == 0) {
       SlotId existing = schema_.find(key);
-      if (existing != kNoSlot)
-        return create ? declareChecked(key, type, schema_.info(existing).scope, where) : existing;
+      if (existing != kNoSlot) return create ? declareChecked(key, type, schema_.info(existing).scope, where) : existing;
       return create ? declareChecked(key, type, Scope::Role, where) : kNoSlot;
     }
     std::string local = f.prefix + "/" + key;
@@ -355,8 +328,7 @@ SlotId Builder::resolve(std::size_t level, std::string key, ValueType type,
 
 // A literal remap (`speed="0.5"` on a SubTree) is a local entry holding that value, typed by its
 // first typed use; without one, the literal's own form decides (int, double, else string).
-SlotId Builder::literalSlot(const std::string& local, const Remap& remap, ValueType type,
-                            const SourceLocation& where) {
+SlotId Builder::literalSlot(const std::string& local, const Remap& remap, ValueType type, const SourceLocation& where) {
   SlotId existing = schema_.find(local);
   if (existing != kNoSlot) return declareChecked(local, type, Scope::Subtree, where);
   ValueType t = type;

@@ -29,18 +29,16 @@ std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const 
   for (const auto& a : def.attributes) {
     if (isReservedAttribute(a.name) || !isPortName(a.name)) continue;
     if (manifest.port(a.name)) continue;
-    if (std::find(extraAttributes.begin(), extraAttributes.end(), a.name) != extraAttributes.end())
-      continue;
+    if (std::find(extraAttributes.begin(), extraAttributes.end(), a.name) != extraAttributes.end()) continue;
     std::vector<std::string> names;
     for (const auto& p : manifest.ports) names.push_back(p.name);
     std::string hint = didYouMean(a.name, names);
     if (hint.empty())
-      hint =
-          names.empty() ? manifest.id + " has no ports" : "ports of " + manifest.id + ": " + [&] {
-            std::string s;
-            for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-            return s;
-          }();
+      hint = names.empty() ? manifest.id + " has no ports" : "ports of " + manifest.id + ": " + [&] {
+        std::string s;
+        for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+        return s;
+      }();
     diag_.error(a.where, "'" + manifest.id + "' has no port named '" + a.name + "'", hint);
   }
   for (const auto& port : manifest.ports) {
@@ -57,9 +55,8 @@ std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const 
     } else if (port.defaultValue) {
       text = *port.defaultValue;
     } else {
-      diag_.error(def.where,
-                  "'" + manifest.id + "' is missing the required port '" + port.name + "' (" +
-                      std::string(toString(port.type)) + ")",
+      diag_.error(def.where, "'" + manifest.id + "' is missing the required port '" + port.name + "' (" +
+                                 std::string(toString(port.type)) + ")",
                   port.description.empty() ? std::string() : port.description);
       out.push_back(std::move(b));
       continue;
@@ -71,16 +68,13 @@ std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const 
         b.slot = key(*k, port.type, where);
       }
     } else if (port.direction != PortDirection::Input) {
-      diag_.error(
-          where,
-          "output port '" + port.name + "' of '" + manifest.id + "' needs a blackboard reference",
-          "write " + port.name + "=\"{" + port.name + "}\"");
+      diag_.error(where, "output port '" + port.name + "' of '" + manifest.id + "' needs a blackboard reference",
+                  "write " + port.name + "=\"{" + port.name + "}\"");
     } else if (auto v = parseLiteral(port.type, text)) {
       b.literal = std::move(*v);
     } else {
-      diag_.error(where,
-                  "'" + text + "' is not a valid " + std::string(toString(port.type)) +
-                      " for port '" + port.name + "' of '" + manifest.id + "'",
+      diag_.error(where, "'" + text + "' is not a valid " + std::string(toString(port.type)) + " for port '" +
+                             port.name + "' of '" + manifest.id + "'",
                   port.type == ValueType::Vec2    ? "write x;y"
                   : port.type == ValueType::Pose2 ? "write x;y;theta"
                                                   : std::string());
@@ -153,8 +147,7 @@ void Builder::compilePending() {
       if (slot == kNoSlot) {
         auto candidates = schema_.keys();
         for (const auto& n : params_.names()) candidates.push_back(n);
-        diag_.error(p.where, "unknown name '" + name + "' in '" + p.text + "'",
-                    didYouMean(name, candidates));
+        diag_.error(p.where, "unknown name '" + name + "' in '" + p.text + "'", didYouMean(name, candidates));
         ok = false;
         return;
       }
@@ -164,8 +157,7 @@ void Builder::compilePending() {
     };
     for (const auto& n : p.names.reads) resolveName(n, false);
     for (const auto& n : p.names.writes)
-      if (std::none_of(resolved.begin(), resolved.end(),
-                       [&](const ResolvedName& r) { return r.name == n; }))
+      if (std::none_of(resolved.begin(), resolved.end(), [&](const ResolvedName& r) { return r.name == n; }))
         resolveName(n, true);
     scopes_ = std::move(saved);
     if (!ok) continue;
@@ -174,14 +166,16 @@ void Builder::compilePending() {
   pending_.clear();
 }
 
-std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
-                                              const std::string& mainName) {
+std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs, const std::string& mainName) {
   addDocuments(docs);
   std::string main = mainName;
+  // Where the main behaviour was named, for the error when it does not exist.
+  SourceLocation mainWhere{docs.empty() ? std::string() : docs.front().path, 1, 1};
   if (main.empty()) {
     for (const auto& d : docs)
       if (!d.mainTree.empty()) {
         main = d.mainTree;
+        mainWhere = d.mainTreeWhere;
         break;
       }
   }
@@ -190,16 +184,15 @@ std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
       main = definitions_.begin()->first;
     } else if (!docs.empty()) {
       diag_.error({docs.front().path, 1, 1},
-                  definitions_.empty()
-                      ? "no behaviour is defined"
-                      : "several definitions and no main_tree_to_execute: say which one runs");
+                  definitions_.empty() ? "no behaviour is defined"
+                                       : "several definitions and no main_tree_to_execute: say which one runs");
       return nullptr;
     }
   }
   const NodeDef* def = definition(main);
   if (!def) {
-    diag_.error({docs.empty() ? std::string() : docs.front().path, 1, 1},
-                "main behaviour '" + main + "' is not defined", didYouMean(main, definitionIds()));
+    diag_.error(mainWhere, "main behaviour '" + main + "' is not defined",
+                didYouMean(main, definitionIds()));
     return nullptr;
   }
   data_->mainId = main;
@@ -219,10 +212,9 @@ std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
   return std::make_shared<const Program>(std::move(data_));
 }
 
-std::shared_ptr<const Program> buildProgram(const Registry& registry, BlackboardSchema& schema,
-                                            ParamTable& params,
-                                            const std::vector<Document>& documents,
-                                            const std::string& main, Diagnostics& diag) {
+std::shared_ptr<const Program> buildProgram(const Registry& registry, BlackboardSchema& schema, ParamTable& params,
+                                            const std::vector<Document>& documents, const std::string& main,
+                                            Diagnostics& diag) {
   Diagnostics local;
   Builder builder(registry, schema, params, local);
   auto program = builder.build(documents, main);

@@ -28,9 +28,7 @@ std::unique_ptr<Behavior> KindSpec::create(const Instantiator& in) const {
 Program::Program(std::unique_ptr<ProgramData> data) : data_(std::move(data)) {}
 Program::~Program() = default;
 
-std::unique_ptr<Behavior> Program::instantiate() const {
-  return Instantiator(*data_->params).make(*data_->root);
-}
+std::unique_ptr<Behavior> Program::instantiate() const { return Instantiator(*data_->params).make(*data_->root); }
 
 std::unique_ptr<Behavior> Program::instantiate(const std::string& id) const {
   auto it = data_->definitions.find(id);

@@ -25,24 +25,21 @@ class XmlReader {
     pugi::xml_document xml;
     // pugixml is lenient with raw '<', '>' and '&&' in attribute values, which real BT.CPP
     // files contain (`_skipIf="a<2"`), so no pre-processing is needed.
-    pugi::xml_parse_result r =
-        xml.load_buffer(text_.data(), text_.size(), pugi::parse_default, pugi::encoding_utf8);
+    pugi::xml_parse_result r = xml.load_buffer(text_.data(), text_.size(), pugi::parse_default, pugi::encoding_utf8);
     if (!r) {
       diag_.error(pos_.at(r.offset), std::string("malformed XML: ") + r.description());
       return doc;
     }
     pugi::xml_node root = xml.document_element();
     if (std::strcmp(root.name(), "root") != 0) {
-      diag_.error(where(root),
-                  std::string("the document element must be <root>, found <") + root.name() + ">");
+      diag_.error(where(root), std::string("the document element must be <root>, found <") + root.name() + ">");
       return doc;
     }
     for (pugi::xml_attribute a = root.first_attribute(); a; a = a.next_attribute()) {
       if (std::strcmp(a.name(), "BTCPP_format") == 0) {
         // The syntax's version, not the document's: checked, not kept (writeXml writes "4").
         if (std::strcmp(a.value(), "4") != 0)
-          diag_.error(where(root, a),
-                      std::string("BTCPP_format \"") + a.value() + "\" is not supported",
+          diag_.error(where(root, a), std::string("BTCPP_format \"") + a.value() + "\" is not supported",
                       "Libero reads the BehaviorTree.CPP version 4 format");
       } else if (std::strcmp(a.name(), "main_tree_to_execute") == 0) {
         doc.mainTree = a.value();
@@ -59,8 +56,7 @@ class XmlReader {
           diag_.error(where(n), "<include> needs a path attribute");
           continue;
         }
-        if (n.attribute("ros_pkg"))
-          diag_.error(where(n, n.attribute("ros_pkg")), "ros_pkg includes are not supported");
+        if (n.attribute("ros_pkg")) diag_.error(where(n, n.attribute("ros_pkg")), "ros_pkg includes are not supported");
         doc.includes.push_back({"path", p.value(), where(n, p)});
         continue;
       }
@@ -85,8 +81,7 @@ class XmlReader {
     // Port descriptions in a TreeNodesModel are the element's text.
     if (def.children.empty() && !def.attribute("description")) {
       std::string text = n.text().get();
-      if (!text.empty() &&
-          (def.tag == "input_port" || def.tag == "output_port" || def.tag == "inout_port"))
+      if (!text.empty() && (def.tag == "input_port" || def.tag == "output_port" || def.tag == "inout_port"))
         def.attributes.push_back({"description", text, def.where});
     }
     return def;
@@ -113,9 +108,7 @@ class XmlReader {
         continue;
       }
       if (c == '>') break;
-      if (!std::isspace(static_cast<unsigned char>(text_[i - 1])) ||
-          text_.compare(i, nameLen, a.name()) != 0)
-        continue;
+      if (!std::isspace(static_cast<unsigned char>(text_[i - 1])) || text_.compare(i, nameLen, a.name()) != 0) continue;
       std::size_t j = i + nameLen;
       while (j < text_.size() && std::isspace(static_cast<unsigned char>(text_[j]))) ++j;
       if (j < text_.size() && text_[j] == '=') return pos_.at(static_cast<std::ptrdiff_t>(i));
