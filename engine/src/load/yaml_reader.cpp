@@ -7,6 +7,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "load/text_position.hpp"
+
 #include <optional>
 #include <set>
 
@@ -29,7 +31,7 @@ const char* typeName(const YAML::Node& n) {
 class YamlReader {
  public:
   YamlReader(const std::string& text, const std::string& path, Diagnostics& diag)
-      : text_(text), path_(path), diag_(diag) {}
+      : text_(text), path_(path), pos_(text, path), diag_(diag) {}
 
   Document read() {
     Document doc;
@@ -255,12 +257,14 @@ class YamlReader {
   }
 
   SourceLocation at(const YAML::Mark& m) const {
+    // yaml-cpp counts columns in bytes from 0; report characters from 1.
     if (m.line < 0 || m.column < 0) return {path_, 0, 0};
-    return {path_, m.line + 1, m.column + 1};
+    return pos_.atLineByte(m.line + 1, m.column);
   }
 
   const std::string& text_;
   const std::string& path_;
+  TextPosition pos_;
   Diagnostics& diag_;
 };
 
