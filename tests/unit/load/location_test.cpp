@@ -6,22 +6,24 @@
 using namespace libero;
 
 namespace {
-std::string loc(const SourceLocation& w) { return std::to_string(w.line) + ":" + std::to_string(w.column); }
+std::string loc(const SourceLocation& w) {
+  return std::to_string(w.line) + ":" + std::to_string(w.column);
+}
 }  // namespace
 
 TEST_CASE("XML locations: elements at their '<', attributes at their name", "[load][location]") {
   const std::string xml =
-      "<?xml version=\"1.0\"?>\n"                                      // 1
-      "<!-- a <comment> with name=\"x\" -->\n"                         // 2
-      "<root BTCPP_format=\"4\"  main_tree_to_execute=\"Main\">\n"     // 3
-      "  <include path=\"a.xml\"/>\n"                                  // 4
-      "  <BehaviorTree ID=\"Main\">\n"                                 // 5
-      "    <Sequence\n"                                                // 6
-      "        name=\"s\">\n"                                          // 7
-      "      <Act   value=\"1\"  name='A'/>\n"                         // 8
-      "      <Act _skipIf=\"a > b\" value=\"2\"/>\n"                   // 9
-      "      <Act name=\"value=3\" value=\"4\"/>\n"                    // 10
-      "\t<Act val=\"1\" value2=\"2\" value = \"3\"/>\n"                // 11
+      "<?xml version=\"1.0\"?>\n"                                   // 1
+      "<!-- a <comment> with name=\"x\" -->\n"                      // 2
+      "<root BTCPP_format=\"4\"  main_tree_to_execute=\"Main\">\n"  // 3
+      "  <include path=\"a.xml\"/>\n"                               // 4
+      "  <BehaviorTree ID=\"Main\">\n"                              // 5
+      "    <Sequence\n"                                             // 6
+      "        name=\"s\">\n"                                       // 7
+      "      <Act   value=\"1\"  name='A'/>\n"                      // 8
+      "      <Act _skipIf=\"a > b\" value=\"2\"/>\n"                // 9
+      "      <Act name=\"value=3\" value=\"4\"/>\n"                 // 10
+      "\t<Act val=\"1\" value2=\"2\" value = \"3\"/>\n"             // 11
       "    </Sequence>\n"
       "  </BehaviorTree>\n"
       "</root>\n";
@@ -49,9 +51,11 @@ TEST_CASE("XML locations: elements at their '<', attributes at their name", "[lo
   CHECK(loc(acts[3].attribute("value")->where) == "11:26");
 }
 
-TEST_CASE("XML locations count characters, not bytes, and skip a byte-order mark", "[load][location]") {
-  const std::string xml = "\xEF\xBB\xBF<root>\n  <BehaviorTree ID=\"M\"><Act name=\"\xC3\xA9t\xC3\xA9\" value=\"1\"/>"
-                          "</BehaviorTree>\n</root>";
+TEST_CASE("XML locations count characters, not bytes, and skip a byte-order mark",
+          "[load][location]") {
+  const std::string xml =
+      "\xEF\xBB\xBF<root>\n  <BehaviorTree ID=\"M\"><Act name=\"\xC3\xA9t\xC3\xA9\" value=\"1\"/>"
+      "</BehaviorTree>\n</root>";
   Diagnostics diag;
   Document d = readXml(xml, "f.xml", diag);
   REQUIRE(diag.str() == "");
@@ -61,8 +65,9 @@ TEST_CASE("XML locations count characters, not bytes, and skip a byte-order mark
   CHECK(loc(act.attribute("value")->where) == "2:40");
 }
 
-TEST_CASE("YAML locations: nodes at their tag, attributes at their key, the ID shorthand at its value",
-          "[load][location]") {
+TEST_CASE(
+    "YAML locations: nodes at their tag, attributes at their key, the ID shorthand at its value",
+    "[load][location]") {
   const std::string yaml =
       "libero: 1\n"                                       // 1
       "main: Striker\n"                                   // 2
@@ -97,7 +102,8 @@ TEST_CASE("YAML locations: nodes at their tag, attributes at their key, the ID s
 
 TEST_CASE("YAML locations count characters, not bytes", "[load][location]") {
   Diagnostics diag;
-  Document d = readYaml("definitions:\n  - A: {name: \xC3\xA9t\xC3\xA9, value: 1}\n", "f.yaml", diag);
+  Document d =
+      readYaml("definitions:\n  - A: {name: \xC3\xA9t\xC3\xA9, value: 1}\n", "f.yaml", diag);
   REQUIRE(diag.str() == "");
   CHECK(loc(d.definitions.at(0).attribute("value")->where) == "2:20");
 }

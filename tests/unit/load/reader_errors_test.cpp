@@ -1,0 +1,138 @@
+// Reader errors: every malformed input gives a diagnostic with file:line:col, never a throw.
+#include <catch2/catch.hpp>
+
+#include "unit/load/load_helpers.hpp"
+
+using namespace libero;
+
+namespace {
+// The only diagnostic of reading `text` as YAML: "file:line:col: error: message (hint)".
+std::string yamlError(const std::string& text) {
+  Diagnostics diag;
+  readYaml(text, "f.yaml", diag);
+  REQUIRE(diag.size() == 1);
+  return diag.items()[0].str();
+}
+std::string xmlError(const std::string& text) {
+  Diagnostics diag;
+  readXml(text, "f.xml", diag);
+  REQUIRE(diag.size() == 1);
+  return diag.items()[0].str();
+}
+}  // namespace
+
+TEST_CASE("malformed XML is reported with pugixml's message at its position",
+          "[load][errors][xml]") {
+  CHECK(xmlError("<root>\n  <BehaviorTree ID=\"M\">\n    <Act>\n  </BehaviorTree>\n</root>") ==
+        "f.xml:4:5: error: malformed XML: Start-end tags mismatch");
+}
+
+TEST_CASE("the XML document element must be <root>", "[load][errors][xml]") {
+  CHECK(xmlError("<?xml version=\"1.0\"?>\n<tree/>") ==
+        "f.xml:2:1: error: the document element must be <root>, found <tree>");
+}
+
+TEST_CASE("an XML BTCPP_format other than 4 is refused", "[load][errors][xml]") {
+  CHECK(xmlError("<root BTCPP_format=\"3\"/>") ==
+        "f.xml:1:7: error: BTCPP_format \"3\" is not supported (Libero reads the BehaviorTree.CPP "
+        "version 4 "
+        "format)");
+}
+
+TEST_CASE("an XML include needs a path", "[load][errors][xml]") {
+  CHECK(xmlError("<root>\n <include file=\"a.xml\"/></root>") ==
+        "f.xml:2:2: error: <include> needs a path attribute");
+}
+
+TEST_CASE("malformed YAML is reported with yaml-cpp's message at its position",
+          "[load][errors][yaml]") {
+  CHECK(yamlError("definitions:\n  - A: [1, 2\n  - B\n") ==
+        "f.yaml:4:1: error: malformed YAML: end of sequence flow not found");
+  CHECK(yamlError("definitions:\n  - A: {x: @y}\n") ==
+        "f.yaml:2:12: error: malformed YAML: unknown token");
+}
+
+TEST_CASE("an empty YAML file or a top level that is not a map is an error",
+          "[load][errors][yaml]") {
+  CHECK(yamlError("# nothing\n") ==
+        "f.yaml:1:1: error: the file is empty (expected a map with the keys libero, main, include, "
+        "attributes, "
+        "definitions)");
+  CHECK(yamlError("- A\n- B\n") ==
+        "f.yaml:1:1: error: the top level must be a map, found a list (expected the keys libero, "
+        "main, include, "
+        "attributes, definitions)");
+}
+
+TEST_CASE("an unknown top-level YAML key is reported with a suggestion", "[load][errors][yaml]") {
+  CHECK(yamlError("libero: 1\ndefinitons:\n  - A\n") ==
+        "f.yaml:2:1: error: unknown top-level key 'definitons' (did you mean 'definitions'?)");
+  CHECK(yamlError("libero: 2\n") ==
+        "f.yaml:1:9: error: unsupported format version (write libero: 1)");
+}
+
+TEST_CASE("a YAML node must be a name or a map", "[load][errors][yaml]") {
+  CHECK(yamlError("definitions:\n  - [A, B]\n") ==
+        "f.yaml:2:5: error: a node must be a name or a map whose first key is its tag, found a "
+        "list (write - Tag "
+        "or - Tag: {attribute: value, children: [...]})");
+  CHECK(yamlError("definitions:\n  - A:\n      children:\n        - {}\n") ==
+        "f.yaml:4:11: error: a node must be a name or a map whose first key is its tag, found an "
+        "empty map (write "
+        "- Tag or - Tag: {attribute: value, children: [...]})");
+  CHECK(yamlError("definitions:\n  - A: [B, C]\n") ==
+        "f.yaml:2:8: error: the value of 'A' must be its ID, or a map of attributes and children, "
+        "found a list "
+        "(put child nodes under children:)");
+}
+
+TEST_CASE("YAML children must be a list, root a single node, and only one of them",
+          "[load][errors][yaml]") {
+  CHECK(yamlError("definitions:\n  - A:\n      children: B\n") ==
+        "f.yaml:3:17: error: children of 'A' must be a list of nodes, found a scalar (write "
+        "children: [A, B] or "
+        "one '- Node' per line)");
+  CHECK(yamlError("definitions:\n  - BehaviorTree: T\n    root: [A, B]\n") ==
+        "f.yaml:3:11: error: root: is a single node, found a list (use children: for a list of "
+        "nodes)");
+  CHECK(
+      yamlError("definitions:\n  - BehaviorTree: T\n    root: A\n    children: [B]\n") ==
+      "f.yaml:4:5: error: 'BehaviorTree' has children twice (use either root: or children:, once)");
+}
+
+TEST_CASE("a YAML attribute value must be a scalar", "[load][errors][yaml]") {
+  CHECK(yamlError("definitions:\n  - A: {speed: [1, 2]}\n") ==
+        "f.yaml:2:16: error: the value of attribute 'speed' must be a scalar, found a list (quote "
+        "text that "
+        "contains YAML syntax: \"...\")");
+  CHECK(yamlError("definitions:\n  - A: {speed: {a: 1}}\n") ==
+        "f.yaml:2:16: error: the value of attribute 'speed' must be a scalar, found a map (quote "
+        "text that "
+        "contains YAML syntax: \"...\")");
+}
+
+TEST_CASE("a YAML attribute given twice is an error", "[load][errors][yaml]") {
+  CHECK(yamlError("definitions:\n  - A: {x: 1, x: 2}\n") ==
+        "f.yaml:2:15: error: duplicate attribute 'x' (first given at f.yaml:2:9)");
+}
+
+TEST_CASE("a YAML definition file holds one document", "[load][errors][yaml]") {
+  CHECK(yamlError("definitions: [A]\n---\ndefinitions: [B]\n") ==
+        "f.yaml:3:1: error: a definition file holds one YAML document, found 2");
+}
+
+TEST_CASE("nesting deeper than 256 levels is an error in both syntaxes", "[load][errors]") {
+  std::string xml = "<root>\n<BehaviorTree ID=\"Deep\">\n";
+  for (int i = 0; i < 300; ++i) xml += "<Sequence>\n";
+  for (int i = 0; i < 300; ++i) xml += "</Sequence>\n";
+  xml += "</BehaviorTree></root>";
+  // BehaviorTree is level 1, so the 256th Sequence (line 258) is the first too deep.
+  CHECK(xmlError(xml) == "f.xml:258:1: error: nesting deeper than 256 levels");
+
+  // One flow map per level (`{Sequence: , root: ...}`): yaml-cpp itself gives up ("bad file")
+  // at about 400 nested collections.
+  std::string yaml = "definitions:\n  - BehaviorTree: Deep\n    root:\n";
+  for (int i = 0; i < 300; ++i) yaml += "      {Sequence: , root:\n";
+  yaml += "      A" + std::string(300, '}') + "\n";
+  CHECK(yamlError(yaml) == "f.yaml:259:7: error: nesting deeper than 256 levels");
+}
