@@ -163,10 +163,12 @@ class Parser {
       std::string value = statement(pre);
       out.statements += pre;
       while (isOp(";")) ++p_;
-      if (peek().kind == Tok::End)
+      if (peek().kind == Tok::End) {
         out.value = value;
-      else if (!isAssignment_)
+        out.endsWithAssignment = isAssignment_;
+      } else if (!isAssignment_) {
         out.statements += "local _ = " + value + " ";
+      }
     }
     return out;
   }

@@ -14,6 +14,7 @@ namespace libero::script {
 struct LuaCode {
   std::string statements;
   std::string value;
+  bool endsWithAssignment = false;  // then value is the assigned name
 };
 
 // A translation error; line and column are 1-based within the script text.

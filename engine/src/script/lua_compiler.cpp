@@ -119,7 +119,9 @@ class LuaScriptCompiler final : public ScriptCompiler {
         return std::nullopt;
       }
       auto& code = std::get<script::LuaCode>(r);
-      p.body = code.statements + "return (" + code.value + ")";
+      // A script's value is unused; returning the assigned name would count it as a read.
+      const bool noValue = use == ExpressionUse::Script && code.endsWithAssignment;
+      p.body = code.statements + "return (" + (noValue ? std::string("nil") : code.value) + ")";
       p.translated = true;
     } else if (use == ExpressionUse::Script) {
       p.body = text + "\nreturn (nil)";
