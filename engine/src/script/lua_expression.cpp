@@ -35,26 +35,62 @@ LuaExpression::LuaExpression(LuaSandbox& sandbox, ExprSpec spec)
 
 LuaExpression::~LuaExpression() { luaL_unref(sandbox_.state(), LUA_REGISTRYINDEX, spec_.ref); }
 
+namespace {
+
+struct PushJob {
+  const ExprSpec* spec;
+  TickContext* ctx;
+};
+
+const Value& inputValue(const ExprInput& in, const TickContext& ctx) {
+  return in.param ? ctx.params->value(in.id) : ctx.blackboard->value(in.id);
+}
+
+// Numbers, booleans and nil are pushed onto the stack space Lua guarantees, which cannot fail.
+// Strings, tables and a grown stack allocate, and an allocation failure outside a protected
+// call would abort the process, so those pushes run inside the pcall.
+int protectedPushAndCall(lua_State* L) {
+  const auto* job = static_cast<const PushJob*>(lua_touserdata(L, 1));
+  const auto& in = job->spec->inputs;
+  lua_settop(L, 0);
+  luaL_checkstack(L, static_cast<int>(in.size() + job->spec->outputs.size()) + 2, "too many names");
+  lua_rawgeti(L, LUA_REGISTRYINDEX, job->spec->ref);
+  for (const ExprInput& i : in) pushValue(L, inputValue(i, *job->ctx));
+  lua_call(L, static_cast<int>(in.size()), 1 + static_cast<int>(job->spec->outputs.size()));
+  return 1 + static_cast<int>(job->spec->outputs.size());
+}
+
+}  // namespace
+
 int LuaExpression::call(TickContext& ctx) const {
   lua_State* L = sandbox_.state();
   const int base = lua_gettop(L);
   const int nIn = static_cast<int>(spec_.inputs.size());
   const int nOut = static_cast<int>(spec_.outputs.size());
-  if (nIn + nOut + 2 > LUA_MINSTACK && !lua_checkstack(L, nIn + nOut + 2))
-    fail(ctx, base, "too many names for the Lua stack");
-  lua_rawgeti(L, LUA_REGISTRYINDEX, spec_.ref);
-  for (const ExprInput& in : spec_.inputs) {
-    const Value& v = in.param ? ctx.params->value(in.id) : ctx.blackboard->value(in.id);
-    // The common cases inline; pushValue handles the rest.
-    if (const double* d = std::get_if<double>(&v))
-      lua_pushnumber(L, *d);
-    else if (const bool* b = std::get_if<bool>(&v))
-      lua_pushboolean(L, *b);
-    else
-      pushValue(L, v);
+  bool simple = nIn + nOut + 4 <= LUA_MINSTACK;
+  for (const ExprInput& in : spec_.inputs) simple = simple && inputValue(in, ctx).index() <= 3;
+  int rc;
+  if (simple) {
+    lua_rawgeti(L, LUA_REGISTRYINDEX, spec_.ref);
+    for (const ExprInput& in : spec_.inputs) {
+      const Value& v = inputValue(in, ctx);
+      switch (v.index()) {
+        case 0: lua_pushnil(L); break;
+        case 1: lua_pushboolean(L, std::get<bool>(v)); break;
+        case 2: lua_pushinteger(L, static_cast<lua_Integer>(std::get<std::int64_t>(v))); break;
+        default: lua_pushnumber(L, std::get<double>(v)); break;
+      }
+    }
+    sandbox_.arm();
+    rc = lua_pcall(L, nIn, 1 + nOut, 0);
+  } else {
+    PushJob job{&spec_, &ctx};
+    lua_pushcfunction(L, &protectedPushAndCall);
+    lua_pushlightuserdata(L, &job);
+    sandbox_.arm();
+    rc = lua_pcall(L, 1, 1 + nOut, 0);
   }
-  sandbox_.arm();
-  if (lua_pcall(L, nIn, 1 + nOut, 0) != LUA_OK) {
+  if (rc != LUA_OK) {
     int line = 0;
     std::string msg = sandbox_.errorText(-1, &line);
     fail(ctx, base, std::move(msg), line);

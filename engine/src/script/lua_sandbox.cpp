@@ -213,11 +213,20 @@ void* LuaSandbox::allocate(void* ud, void* ptr, std::size_t osize, std::size_t n
   return p;
 }
 
-void LuaSandbox::budgetHook(lua_State* L, lua_Debug*) {
+void LuaSandbox::budgetHook(lua_State* L, lua_Debug* ar) {
   // From now on every instruction fails, so a script cannot catch the error with pcall and go
   // on looping; arm() resets the budget for the next evaluation.
   lua_sethook(L, &budgetHook, LUA_MASKCOUNT, 1);
-  luaL_error(L, "instruction budget of %d exceeded", of(L).limits_.instructionBudget);
+  const int budget = of(L).limits_.instructionBudget;
+  // The location of the running function itself (luaL_error would name its caller), with the
+  // full chunk name so that long skill paths are not shortened.
+  if (lua_getinfo(L, "Sl", ar) && ar->currentline > 0 && ar->source &&
+      (ar->source[0] == '@' || ar->source[0] == '='))
+    lua_pushfstring(L, "%s:%d: instruction budget of %d exceeded", ar->source + 1, ar->currentline,
+                    budget);
+  else
+    lua_pushfstring(L, "instruction budget of %d exceeded", budget);
+  lua_error(L);
 }
 
 }  // namespace libero::script

@@ -1,0 +1,8 @@
+return {
+  name = "BadType",
+  ports = {
+    declare.input("target", "pose2"),
+    declare.input("speed", "velocity"),
+  },
+  tick = function(self) return "success" end,
+}

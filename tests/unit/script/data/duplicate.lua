@@ -1,0 +1,5 @@
+-- Same name as approach.lua.
+return {
+  name = "LuaApproach",
+  tick = function(self) return "success" end,
+}

@@ -1,0 +1,2 @@
+counter = 0
+return { name = "GlobalWrite", tick = function(self) return "success" end }

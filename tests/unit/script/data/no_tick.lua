@@ -1,0 +1,4 @@
+return {
+  name = "NoTick",
+  start = function(self) end,
+}

@@ -1,0 +1,6 @@
+return {
+  name = "Broken",
+  tick = function(self)
+    return "success"
+  -- the function is never closed
+}
