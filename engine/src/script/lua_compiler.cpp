@@ -49,8 +49,9 @@ class LuaScriptCompiler final : public ScriptCompiler {
     lua_State* L = sandbox_.state();
     sandbox_.pushEnvironment();
     std::string error;
-    if (!sandbox_.load(chunk(*p), script::kExprChunk, error)) {
-      diag.error(where, "syntax error: " + script::unalias(error, p->aliases));
+    int line = 0;
+    if (!sandbox_.load(chunk(*p), script::kExprChunk, error, &line)) {
+      syntaxError(text, *p, where, error, line, diag);
       return std::nullopt;
     }
     lua_pop(L, 1);
@@ -96,7 +97,7 @@ class LuaScriptCompiler final : public ScriptCompiler {
       spec.outputs.push_back({r->slot, alsoRead, n});
     }
     if (!ok) return nullptr;
-    spec.ref = instantiate(*p, where, diag);
+    spec.ref = instantiate(*p, text, where, diag);
     if (spec.ref == LUA_NOREF) return nullptr;
     expressions_.push_back(std::make_unique<script::LuaExpression>(sandbox_, std::move(spec)));
     return expressions_.back().get();
@@ -182,14 +183,33 @@ class LuaScriptCompiler final : public ScriptCompiler {
     return out + " end";
   }
 
+  // Lua's line numbers are the text's (see chunk()); a line past the text is the wrapper's
+  // closing `)`/`end`, which the author never wrote, so "near ')'" becomes "at the end".
+  static void syntaxError(const std::string& text, const Prepared& p, const SourceLocation& where,
+                          std::string error, int line, Diagnostics& diag) {
+    error = script::unalias(std::move(error), p.aliases);
+    const int lines = 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+    SourceLocation loc = where;
+    if (!p.translated && line > lines) {
+      if (std::size_t near = error.rfind(" near "); near != std::string::npos) error.erase(near);
+      error += " at the end of the expression";
+    } else if (!p.translated && line > 1) {
+      loc.line += line - 1;
+      loc.column = 0;
+    }
+    diag.error(loc, "syntax error: " + error);
+  }
+
   // Runs the chunk once to get the function and keeps it in the registry.
-  int instantiate(const Prepared& p, const SourceLocation& where, Diagnostics& diag) {
+  int instantiate(const Prepared& p, const std::string& text, const SourceLocation& where,
+                  Diagnostics& diag) {
     lua_State* L = sandbox_.state();
     const int base = lua_gettop(L);
     sandbox_.pushEnvironment();
     std::string error;
-    if (!sandbox_.load(chunk(p), script::kExprChunk, error)) {
-      diag.error(where, "syntax error: " + script::unalias(error, p.aliases));
+    int line = 0;
+    if (!sandbox_.load(chunk(p), script::kExprChunk, error, &line)) {
+      syntaxError(text, p, where, error, line, diag);
       return LUA_NOREF;
     }
     const int nargs = p.translated ? sandbox_.pushBtHelpers() : 0;

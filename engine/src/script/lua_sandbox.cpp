@@ -164,10 +164,10 @@ int LuaSandbox::pushBtHelpers() const {
   return n;
 }
 
-bool LuaSandbox::load(std::string_view text, const char* chunkName, std::string& error) {
+bool LuaSandbox::load(std::string_view text, const char* chunkName, std::string& error, int* line) {
   const int envIndex = lua_gettop(L_);
   if (luaL_loadbufferx(L_, text.data(), text.size(), chunkName, "t") != LUA_OK) {
-    error = errorText(-1);
+    error = errorText(-1, line);
     lua_settop(L_, envIndex - 1);
     return false;
   }

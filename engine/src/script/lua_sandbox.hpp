@@ -36,7 +36,7 @@ class LuaSandbox {
   // Loads text as a chunk whose _ENV is `env` (the value on top of the stack, popped), leaving
   // the function on the stack. On a syntax error returns false with Lua's message (chunk
   // name stripped) in `error` and leaves nothing on the stack.
-  bool load(std::string_view text, const char* chunkName, std::string& error);
+  bool load(std::string_view text, const char* chunkName, std::string& error, int* line = nullptr);
 
   // Lua's error message at idx without the "chunk:line:" prefix of our own chunks; `line`
   // gets the line number when there was one. Non-string error values are described.

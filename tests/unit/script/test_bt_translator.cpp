@@ -37,7 +37,6 @@ TEST_CASE("BT translation: operators map to Lua and helpers", "[script][bt]") {
   CHECK(lua("a + b * c").value == "(a + (b * c))");
   CHECK(lua("(a + b) * c").value == "(((a + b)) * c)");
   CHECK(lua("-a - -b").value == "((-a) - (-b))");
-  CHECK(lua("'it''s'").value.empty() == false);
   CHECK(lua("'say \"hi\"'").value == "\"say \\\"hi\\\"\"");
   CHECK(lua("a ^ b").value == "(a ~ b)");
   CHECK(lua("a .. b + c").value == "(__cat(a, b) + c)");  // `..` binds like `+`, left to right

@@ -233,3 +233,18 @@ TEST_CASE("run-time errors give a ScriptError with the source location", "[scrip
   CHECK_THROWS_WITH(dotted->test(w.ctx),
                     Catch::Contains("'striker.range'") && !Catch::Contains("__p"));
 }
+
+TEST_CASE("syntax errors name the line of a multi-line script and the end of the text",
+          "[script][errors]") {
+  test::ScriptWorld w;
+  CHECK_FALSE(
+      w.compiler->parse("x = 1\ny = = 2", ExpressionUse::Script, Dialect::Lua, w.where, w.diag));
+  REQUIRE(w.diag.size() == 1);
+  CHECK(w.diag.items()[0].where.line == 8);
+  CHECK_FALSE(w.compiler->parse("ball_distance < ", ExpressionUse::Condition, Dialect::Lua, w.where,
+                                w.diag));
+  REQUIRE(w.diag.size() == 2);
+  CHECK(w.diag.items()[1].message ==
+        "syntax error: unexpected symbol at the end of the expression");
+  CHECK(w.diag.items()[1].where.line == 7);
+}
