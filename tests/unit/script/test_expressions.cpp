@@ -1,5 +1,6 @@
 // Lua conditions, values and scripts against real slots and parameters: name analysis, the
 // truth rule, the type rules of assignments and run-time errors (docs/scripting.md).
+#include "script/lua_stats.hpp"
 #include "unit/script/script_fixture.hpp"
 
 #include <catch2/catch.hpp>
@@ -247,4 +248,25 @@ TEST_CASE("syntax errors name the line of a multi-line script and the end of the
   CHECK(w.diag.items()[1].message ==
         "syntax error: unexpected symbol at the end of the expression");
   CHECK(w.diag.items()[1].where.line == 7);
+}
+
+TEST_CASE("numeric and boolean evaluations allocate nothing in Lua", "[script][perf]") {
+  test::ScriptWorld w;
+  w.set<double>("ball_distance", 0.3);
+  w.set<bool>("has_ball", true);
+  w.set<std::int64_t>("kicks", 0);
+  const Expression* c = w.compile("ball_distance < 0.5 and has_ball");
+  const Expression* s = w.compile("kicks = kicks + 1", ExpressionUse::Script);
+  REQUIRE((c && s));
+  c->test(w.ctx);  // warm up (the first call may grow Lua's call info list)
+  s->run(w.ctx);
+  const std::uint64_t before = script::luaAllocationCount();
+  int trues = 0;
+  for (int i = 0; i < 1000; ++i) {
+    trues += c->test(w.ctx);
+    s->run(w.ctx);
+  }
+  CHECK(script::luaAllocationCount() == before);
+  CHECK(trues == 1000);
+  CHECK(*w.get<std::int64_t>("kicks") == 1001);
 }
