@@ -125,6 +125,11 @@ class Section {
 
 }  // namespace
 
+std::vector<Pose2> defaultKickoffPoses() {
+  return {{-4.2, 0, 0},    {-1.0, 0, 0},   {-2.0, 1.2, 0}, {-2.0, -1.2, 0},
+          {-3.2, -0.5, 0}, {-1.2, 2.2, 0}, {-1.2, -2.2, 0}};
+}
+
 SimConfig loadSimConfig(const YAML::Node& root) {
   SimConfig c;
   Section top(root, "");

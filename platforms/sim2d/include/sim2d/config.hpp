@@ -98,6 +98,10 @@ struct PerceptionConfig {
   bool teammatesFromTeam = true;
 };
 
+// Goalkeeper, striker, two midfielders, defenders (team 0, attacking +x). Defined out of line:
+// GCC 12 reports a false maybe-uninitialized for an initializer list of Pose2 here.
+std::vector<Pose2> defaultKickoffPoses();
+
 struct GameConfig {
   double initialDuration = 1.0;         // Initial -> Ready after this time
   double readyDuration = 15.0;          // Ready -> Set at the latest after this time
@@ -112,9 +116,7 @@ struct GameConfig {
   int firstKickoffTeam = 0;
   // Kick-off poses of team 0 (attacking +x), one per robot number; team 1 is mirrored
   // through the centre. The kick-off team's robot 1 (robot 0 if alone) takes kickoffStriker.
-  std::vector<Pose2> kickoffPoses = {{-4.2, 0, 0},    {-1.0, 0, 0},    {-2.0, 1.2, 0},
-                                     {-2.0, -1.2, 0}, {-3.2, -0.5, 0}, {-1.2, 2.2, 0},
-                                     {-1.2, -2.2, 0}};
+  std::vector<Pose2> kickoffPoses = defaultKickoffPoses();
   Pose2 kickoffStriker{-0.5, 0, 0};
 };
 
