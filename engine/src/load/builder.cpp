@@ -47,7 +47,7 @@ Builder::Builder(const Registry& registry, BlackboardSchema& schema, ParamTable&
     : registry_(registry), schema_(schema), params_(params), diag_(diag), data_(std::make_unique<ProgramData>()) {
   data_->scripts = makeLuaScriptCompiler();
   data_->params = &params_;
-  scopes_.push_back({"", {}, false});
+  scopes_.push_back({"", {}, false, {}});
 }
 
 void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id, const std::string& path) {
@@ -264,7 +264,7 @@ void Builder::applyModel(const std::string& id, const NodeDef& callSite, std::ma
 // ---- blackboard scopes ------------------------------------------------------------------------
 
 void Builder::pushScope(const std::string& prefix, std::map<std::string, Remap> remaps, bool autoremap) {
-  scopes_.push_back({prefix, std::move(remaps), autoremap});
+  scopes_.push_back({prefix, std::move(remaps), autoremap, {}});
 }
 
 void Builder::popScope() { scopes_.pop_back(); }
@@ -290,6 +290,10 @@ SlotId Builder::resolve(std::size_t level, std::string key, ValueType type, cons
   }
   while (true) {
     const ScopeFrame& f = scopes_[level];
+    if (level > 0 && f.locals.count(key)) {
+      const std::string local = f.prefix + "/" + key;
+      return create ? declareChecked(local, type, Scope::Subtree, where) : schema_.find(local);
+    }
     if (level == 0) {
       SlotId existing = schema_.find(key);
       if (existing != kNoSlot) return create ? declareChecked(key, type, schema_.info(existing).scope, where) : existing;
@@ -353,7 +357,8 @@ SlotId Builder::key(const std::string& k, ValueType type, const SourceLocation& 
 }
 
 SlotId Builder::localKey(const std::string& k, ValueType type, const SourceLocation& where) {
-  const ScopeFrame& f = scopes_.back();
+  ScopeFrame& f = scopes_.back();
+  if (scopes_.size() > 1) f.locals.insert(k);
   return declareChecked(f.prefix.empty() ? k : f.prefix + "/" + k, type,
                         scopes_.size() == 1 ? Scope::Role : Scope::Subtree, where);
 }

@@ -3,6 +3,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ class Builder final : public BuildContext {
     std::string prefix;
     std::map<std::string, Remap> remaps;
     bool autoremap = false;
+    // Keys declared with localKey: they shadow remaps and autoremap (an option's state_time
+    // must not resolve to the caller's under _autoremap).
+    std::set<std::string> locals;
   };
   // A script waiting for the whole program, so that it may read keys declared after it.
   struct PendingExpression {
