@@ -34,7 +34,8 @@ namespace {
 // SUCCESS when the bool input differs from `negate`.
 class Flag final : public SyncSkill {
  public:
-  explicit Flag(NodeConfig& c) : SyncSkill(c), value_(c.input<bool>("value")), negate_(c.input<bool>("negate")) {}
+  explicit Flag(NodeConfig& c)
+      : SyncSkill(c), value_(c.input<bool>("value")), negate_(c.input<bool>("negate")) {}
 
  private:
   Status evaluate(TickContext& ctx) override {
@@ -45,7 +46,8 @@ class Flag final : public SyncSkill {
 
 class SetSpeed final : public SyncSkill {
  public:
-  explicit SetSpeed(NodeConfig& c) : SyncSkill(c), speed_(c.input<double>("speed")), out_(c.output<double>("out")) {}
+  explicit SetSpeed(NodeConfig& c)
+      : SyncSkill(c), speed_(c.input<double>("speed")), out_(c.output<double>("out")) {}
 
  private:
   Status evaluate(TickContext& ctx) override {
@@ -103,7 +105,8 @@ const char* kMachine = R"(<root BTCPP_format="4" main_tree_to_execute="Root">
 </root>)";
 
 // Roughly the same leaf work as one cycle of the machine, as a plain tree.
-const char* kTree = R"(<root BTCPP_format="4" main_tree_to_execute="T"><BehaviorTree ID="T"><Sequence>
+const char* kTree =
+    R"(<root BTCPP_format="4" main_tree_to_execute="T"><BehaviorTree ID="T"><Sequence>
   <Flag value="{@penalized}" negate="true"/><Flag value="{@ball_seen}" negate="true"/>
   <Flag value="{@ball_close}" negate="true"/><Flag value="{@ball_close}" negate="true"/>
   <SetSpeed speed="0.3" out="{@command}"/>
@@ -123,11 +126,24 @@ struct Robot {
 
   explicit Robot(const char* xml) {
     registerBuiltinNodes(registry);
-    registry.addSkill<Flag>({"Flag", NodeCategory::Condition, "bool flag",
-                             {inputPort("value", ValueType::Bool), inputPort("negate", ValueType::Bool, "", std::string("false"))},
-                             {}, "bench", 0, 0});
-    registry.addSkill<SetSpeed>({"SetSpeed", NodeCategory::Action, "speed -> out",
-                                 {inputPort("speed", ValueType::Double), outputPort("out", ValueType::Double)}, {}, "bench", 0, 0});
+    registry.addSkill<Flag>({"Flag",
+                             NodeCategory::Condition,
+                             "bool flag",
+                             {inputPort("value", ValueType::Bool),
+                              inputPort("negate", ValueType::Bool, "", std::string("false"))},
+                             {},
+                             "bench",
+                             0,
+                             0});
+    registry.addSkill<SetSpeed>(
+        {"SetSpeed",
+         NodeCategory::Action,
+         "speed -> out",
+         {inputPort("speed", ValueType::Double), outputPort("out", ValueType::Double)},
+         {},
+         "bench",
+         0,
+         0});
     Diagnostics diag;
     Document doc = readXml(xml, "bench.xml", diag);
     program = buildProgram(registry, schema, params, {doc}, "", diag);
@@ -171,7 +187,8 @@ void run(benchmark::State& state, const char* xml) {
     robot.cycle();
     ++cycles;
   }
-  state.counters["allocs_per_cycle"] = static_cast<double>(gAllocations.load() - before) / static_cast<double>(cycles);
+  state.counters["allocs_per_cycle"] =
+      static_cast<double>(gAllocations.load() - before) / static_cast<double>(cycles);
   state.SetItemsProcessed(cycles);
 }
 

@@ -32,7 +32,8 @@ void collect(const Behavior& b, std::uint64_t cycle, int depth, const Blackboard
       e.arguments.push_back(spec.arguments[i].name + " = " + formatValue(v));
     }
     if (bb)
-      for (const auto& v : spec.variables) e.arguments.push_back(v.name + " = " + formatValue(bb->value(v.local)));
+      for (const auto& v : spec.variables)
+        e.arguments.push_back(v.name + " = " + formatValue(bb->value(v.local)));
     out.push_back(std::move(e));
     ++depth;
   }

@@ -23,6 +23,7 @@ struct ActivationEntry {
 };
 
 // The options of `root`'s instance that were called in the most recent cycle any of them ran.
-std::vector<ActivationEntry> activationGraph(const Behavior& root, const Blackboard* blackboard = nullptr);
+std::vector<ActivationEntry> activationGraph(const Behavior& root,
+                                             const Blackboard* blackboard = nullptr);
 
 }  // namespace libero

@@ -12,7 +12,8 @@ bool recent(std::uint64_t last, std::uint64_t now) {
 }
 
 bool isSticky(const Behavior& b) {
-  return dynamic_cast<const Option*>(&b) != nullptr || dynamic_cast<const SelectOption*>(&b) != nullptr;
+  return dynamic_cast<const Option*>(&b) != nullptr ||
+         dynamic_cast<const SelectOption*>(&b) != nullptr;
 }
 
 }  // namespace
@@ -45,8 +46,10 @@ Status Option::tickFromSelect(TickContext& ctx) {
 }
 
 void Option::stopNode(Behavior& node, bool sticky, TickContext& ctx) {
-  if (node.status() == Status::Running || (sticky && node.status() != Status::Idle)) node.halt(ctx);
-  else node.reset();
+  if (node.status() == Status::Running || (sticky && node.status() != Status::Idle))
+    node.halt(ctx);
+  else
+    node.reset();
 }
 
 Status Option::onTick(TickContext& ctx) {
@@ -57,8 +60,10 @@ Status Option::onTick(TickContext& ctx) {
 
   for (std::size_t i = 0; i < arguments_.size(); ++i) {
     const ArgumentSpec& a = spec_->arguments[i];
-    if (a.source != kNoSlot && ctx.bb().has(a.source)) arguments_[i] = ctx.bb().value(a.source);
-    else arguments_[i] = a.fallback;
+    if (a.source != kNoSlot && ctx.bb().has(a.source))
+      arguments_[i] = ctx.bb().value(a.source);
+    else
+      arguments_[i] = a.fallback;
     ctx.bb().setValue(a.local, arguments_[i]);
   }
   publishBuiltins(ctx);
@@ -103,15 +108,17 @@ const GotoSpec* Option::firstMatch(const std::vector<GotoSpec>& gotos, TickConte
 
 bool Option::holds(const GotoSpec& g, TickContext& ctx) {
   if (g.builtin.valid())
-    return g.builtin.test(ctx.time - stateStart_, ctx.time - optionStart_, lastAction_ == Status::Success,
-                          lastAction_ == Status::Failure);
+    return g.builtin.test(ctx.time - stateStart_, ctx.time - optionStart_,
+                          lastAction_ == Status::Success, lastAction_ == Status::Failure);
   if (g.conditionNode >= 0) {
     // A condition node answers each time it is asked: SUCCESS is true, anything else false; it is
     // never left running between evaluations.
     Behavior& node = child(static_cast<std::size_t>(g.conditionNode));
     const Status s = node.tick(ctx);
-    if (s == Status::Running) node.halt(ctx);
-    else node.reset();
+    if (s == Status::Running)
+      node.halt(ctx);
+    else
+      node.reset();
     return s == Status::Success;
   }
   if (g.script) {
@@ -128,7 +135,8 @@ bool Option::holds(const GotoSpec& g, TickContext& ctx) {
 void Option::enter(const GotoSpec& g, TickContext& ctx) {
   if (g.target == state_) return;  // a self-goto keeps state_time
   stopAction(ctx);
-  if (ctx.trace) ctx.trace->transition(info(), state().name, spec_->states[g.target].name, g.reason);
+  if (ctx.trace)
+    ctx.trace->transition(info(), state().name, spec_->states[g.target].name, g.reason);
   state_ = g.target;
   stateStart_ = ctx.time;
   ctx.bb().set(spec_->builtins.stateTime, 0.0);

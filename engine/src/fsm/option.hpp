@@ -61,7 +61,9 @@ class Option final : public Behavior {
 
 // The status an option reports in a state of this kind (docs/state-machines.md, "Status").
 constexpr Status statusOf(StateKind k) {
-  return k == StateKind::Target ? Status::Success : k == StateKind::Aborted ? Status::Failure : Status::Running;
+  return k == StateKind::Target    ? Status::Success
+         : k == StateKind::Aborted ? Status::Failure
+                                   : Status::Running;
 }
 
 }  // namespace libero

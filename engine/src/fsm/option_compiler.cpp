@@ -10,8 +10,9 @@ namespace libero {
 
 namespace {
 
-const std::vector<std::string> kElements = {"Argument",  "Constant",     "Variable",    "CommonTransition",
-                                            "State",     "InitialState", "TargetState", "AbortedState"};
+const std::vector<std::string> kElements = {"Argument",         "Constant",    "Variable",
+                                            "CommonTransition", "State",       "InitialState",
+                                            "TargetState",      "AbortedState"};
 
 std::optional<StateKind> stateKindOf(const std::string& tag) {
   if (tag == "State") return StateKind::Normal;
@@ -21,7 +22,8 @@ std::optional<StateKind> stateKindOf(const std::string& tag) {
   return std::nullopt;
 }
 
-void rejectAttributes(const NodeDef& def, const std::vector<std::string>& allowed, Diagnostics& diag) {
+void rejectAttributes(const NodeDef& def, const std::vector<std::string>& allowed,
+                      Diagnostics& diag) {
   for (const auto& a : def.attributes) {
     if (std::find(allowed.begin(), allowed.end(), a.name) != allowed.end()) continue;
     std::string list;
@@ -34,7 +36,8 @@ void rejectAttributes(const NodeDef& def, const std::vector<std::string>& allowe
 }  // namespace
 
 bool isIdentifier(std::string_view name) {
-  if (name.empty() || !(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) return false;
+  if (name.empty() || !(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_'))
+    return false;
   for (char c : name)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
   return true;
@@ -46,16 +49,23 @@ const NodeSpec* OptionCompiler::compile() {
   id_ = def_.attributeOr("ID");
   rejectAttributes(def_, {"ID", "description"}, diag);
   for (const NodeDef& c : def_.children) {
-    if (stateKindOf(c.tag)) stateDefs_.push_back(&c);
-    else if (c.tag == "Argument") arguments_.push_back(&c);
-    else if (c.tag == "Constant") constants_.push_back(&c);
-    else if (c.tag == "Variable") variables_.push_back(&c);
+    if (stateKindOf(c.tag))
+      stateDefs_.push_back(&c);
+    else if (c.tag == "Argument")
+      arguments_.push_back(&c);
+    else if (c.tag == "Constant")
+      constants_.push_back(&c);
+    else if (c.tag == "Variable")
+      variables_.push_back(&c);
     else if (c.tag == "CommonTransition") {
-      if (common_) diag.error(c.where, "a state machine has at most one <CommonTransition>",
-                              "the first is at " + common_->where.str());
-      else common_ = &c;
+      if (common_)
+        diag.error(c.where, "a state machine has at most one <CommonTransition>",
+                   "the first is at " + common_->where.str());
+      else
+        common_ = &c;
     } else {
-      diag.error(c.where, "<" + c.tag + "> is not an element of a <StateMachine>", didYouMean(c.tag, kElements));
+      diag.error(c.where, "<" + c.tag + "> is not an element of a <StateMachine>",
+                 didYouMean(c.tag, kElements));
     }
   }
   spec_ = ctx_.makeSpec<OptionSpec>(callSite_, id_, path_);
@@ -77,7 +87,9 @@ const NodeSpec* OptionCompiler::compile() {
     const NodeDef* transition = nullptr;
     const NodeDef* action = nullptr;
     for (const NodeDef& c : s.children) {
-      const NodeDef** slot = c.tag == "Transition" ? &transition : c.tag == "Action" ? &action : nullptr;
+      const NodeDef** slot = c.tag == "Transition" ? &transition
+                             : c.tag == "Action"   ? &action
+                                                   : nullptr;
       if (!slot) {
         std::string hint = didYouMean(c.tag, {"Transition", "Action"});
         diag.error(c.where, "<" + c.tag + "> is not an element of a state",
@@ -124,12 +136,14 @@ bool OptionCompiler::collectStates() {
                  "use letters, digits and _, starting with a letter");
     auto [it, inserted] = stateIndex_.emplace(state.name, static_cast<std::uint32_t>(i));
     if (!inserted)
-      diag.error(name->where, "duplicate state name '" + state.name + "' in state machine '" + id_ + "'",
+      diag.error(name->where,
+                 "duplicate state name '" + state.name + "' in state machine '" + id_ + "'",
                  "first declared at " + spec_->states[it->second].where.str());
     if (state.kind == StateKind::Initial) {
       if (initial) {
-        diag.error(s.where, "state machine '" + id_ + "' has a second <InitialState> '" + state.name + "'",
-                   "the first is '" + initial->attributeOr("name") + "' at " + initial->where.str());
+        diag.error(
+            s.where, "state machine '" + id_ + "' has a second <InitialState> '" + state.name + "'",
+            "the first is '" + initial->attributeOr("name") + "' at " + initial->where.str());
         ok = false;
       } else {
         initial = &s;
@@ -153,8 +167,9 @@ void OptionCompiler::compileTransitions(const NodeDef& transition, const std::st
   for (std::size_t k = 0; k < transition.children.size(); ++k) {
     const NodeDef& g = transition.children[k];
     if (g.tag != "Goto") {
-      ctx_.diag().error(g.where, "<" + transition.tag + "> holds only <Goto> elements, found <" + g.tag + ">",
-                        didYouMean(g.tag, {"Goto"}));
+      ctx_.diag().error(
+          g.where, "<" + transition.tag + "> holds only <Goto> elements, found <" + g.tag + ">",
+          didYouMean(g.tag, {"Goto"}));
       continue;
     }
     out.emplace_back();
@@ -179,15 +194,20 @@ void OptionCompiler::compileGoto(const NodeDef& g, const std::string& path, Goto
   }
   const AttributeDef* cond = g.attribute("if");
   if (g.children.size() > 1)
-    diag.error(g.children[1].where, "<Goto> takes one condition node, found " + std::to_string(g.children.size()),
+    diag.error(g.children[1].where,
+               "<Goto> takes one condition node, found " + std::to_string(g.children.size()),
                "combine conditions with <Sequence> or <Fallback>");
   if (cond && !g.children.empty())
-    diag.error(g.children.front().where, "<Goto> has both an if attribute and a condition node; keep one");
+    diag.error(g.children.front().where,
+               "<Goto> has both an if attribute and a condition node; keep one");
   if (cond) {
     out.reason = cond->value;
-    if (cond->value.empty()) diag.error(cond->where, "if is empty; write a condition or remove it");
-    else if (auto b = parseBuiltinCondition(cond->value)) out.builtin = *b;
-    else ctx_.expression(cond->value, cond->where, ExpressionUse::Condition, &out.script);
+    if (cond->value.empty())
+      diag.error(cond->where, "if is empty; write a condition or remove it");
+    else if (auto b = parseBuiltinCondition(cond->value))
+      out.builtin = *b;
+    else
+      ctx_.expression(cond->value, cond->where, ExpressionUse::Condition, &out.script);
   } else if (!g.children.empty()) {
     const NodeDef& c = g.children.front();
     out.reason = c.tag == "SubTree" ? c.attributeOr("ID") : c.attributeOr("name", c.tag);
@@ -197,7 +217,8 @@ void OptionCompiler::compileGoto(const NodeDef& g, const std::string& path, Goto
   }
 }
 
-void OptionCompiler::compileAction(const NodeDef& action, const std::string& statePath, StateSpec& state) {
+void OptionCompiler::compileAction(const NodeDef& action, const std::string& statePath,
+                                   StateSpec& state) {
   rejectAttributes(action, {}, ctx_.diag());
   for (std::size_t i = 0; i < action.children.size(); ++i) {
     const NodeDef& c = action.children[i];
@@ -207,7 +228,8 @@ void OptionCompiler::compileAction(const NodeDef& action, const std::string& sta
   state.actionEnd = static_cast<std::uint32_t>(spec_->children.size());
 }
 
-const NodeSpec* OptionCompiler::compileSelectOption(const NodeDef& select, const std::string& path) {
+const NodeSpec* OptionCompiler::compileSelectOption(const NodeDef& select,
+                                                    const std::string& path) {
   Diagnostics& diag = ctx_.diag();
   rejectAttributes(select, {"name"}, diag);
   if (select.children.empty()) {
@@ -225,7 +247,9 @@ const NodeSpec* OptionCompiler::compileSelectOption(const NodeDef& select, const
       continue;
     }
     if (!target || target->tag != "StateMachine") {
-      diag.error(c.where, "<SelectOption> lists state machines only, found <" + c.tag + (id.empty() ? "" : " ID=\"" + id + "\"") + ">",
+      diag.error(c.where,
+                 "<SelectOption> lists state machines only, found <" + c.tag +
+                     (id.empty() ? "" : " ID=\"" + id + "\"") + ">",
                  "write <SubTree ID=\"...\"/> naming a <StateMachine>");
       continue;
     }
@@ -244,12 +268,13 @@ int OptionCompiler::addChild(const NodeSpec* child) {
 
 namespace {
 
-const NodeSpec* compileStateMachine(const NodeDef& def, const NodeDef& callSite, const std::string& path,
-                                    BuildContext& ctx) {
+const NodeSpec* compileStateMachine(const NodeDef& def, const NodeDef& callSite,
+                                    const std::string& path, BuildContext& ctx) {
   return OptionCompiler(def, callSite, path, ctx).compile();
 }
 
-[[maybe_unused]] const bool registered = (registerDefinitionCompiler("StateMachine", compileStateMachine), true);
+[[maybe_unused]] const bool registered =
+    (registerDefinitionCompiler("StateMachine", compileStateMachine), true);
 
 }  // namespace
 

@@ -12,14 +12,16 @@ namespace libero {
 
 class OptionCompiler {
  public:
-  OptionCompiler(const NodeDef& def, const NodeDef& callSite, const std::string& path, BuildContext& ctx)
+  OptionCompiler(const NodeDef& def, const NodeDef& callSite, const std::string& path,
+                 BuildContext& ctx)
       : def_(def), callSite_(callSite), path_(path), ctx_(ctx) {}
   const NodeSpec* compile();
 
  private:
   // option_compiler.cpp
   bool collectStates();
-  void compileTransitions(const NodeDef& transition, const std::string& path, std::vector<GotoSpec>& out);
+  void compileTransitions(const NodeDef& transition, const std::string& path,
+                          std::vector<GotoSpec>& out);
   void compileGoto(const NodeDef& g, const std::string& path, GotoSpec& out);
   void compileAction(const NodeDef& action, const std::string& statePath, StateSpec& state);
   const NodeSpec* compileSelectOption(const NodeDef& select, const std::string& path);

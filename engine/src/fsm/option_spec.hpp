@@ -18,11 +18,11 @@ std::string_view toString(StateKind k);
 
 // One `<Goto state="x" .../>`: its condition is exactly one of these forms.
 struct GotoSpec {
-  std::uint32_t target = 0;             // state index
-  const Expression* script = nullptr;   // if="..." compiled by the script compiler
-  BuiltinCondition builtin;             // if="..." in a form evaluated natively
-  int conditionNode = -1;               // index among the option's children of a condition node
-  std::string reason;                   // the condition's text, for traces
+  std::uint32_t target = 0;            // state index
+  const Expression* script = nullptr;  // if="..." compiled by the script compiler
+  BuiltinCondition builtin;            // if="..." in a form evaluated natively
+  int conditionNode = -1;              // index among the option's children of a condition node
+  std::string reason;                  // the condition's text, for traces
   SourceLocation where;
   bool always() const { return !script && !builtin.valid() && conditionNode < 0; }
 };

@@ -21,7 +21,8 @@ Value zeroOf(ValueType t) {
 
 const char* kTypes = "bool, int, double, string, vec2, pose2";
 
-void checkAttributes(const NodeDef& decl, std::initializer_list<std::string_view> allowed, Diagnostics& diag) {
+void checkAttributes(const NodeDef& decl, std::initializer_list<std::string_view> allowed,
+                     Diagnostics& diag) {
   for (const auto& a : decl.attributes) {
     bool ok = false;
     std::string list;
@@ -29,15 +30,20 @@ void checkAttributes(const NodeDef& decl, std::initializer_list<std::string_view
       ok = ok || a.name == n;
       list += (list.empty() ? "" : ", ") + std::string(n);
     }
-    if (!ok) diag.error(a.where, "<" + decl.tag + "> has no attribute '" + a.name + "'", "its attributes: " + list);
+    if (!ok)
+      diag.error(a.where, "<" + decl.tag + "> has no attribute '" + a.name + "'",
+                 "its attributes: " + list);
   }
 }
 
 // The value of a literal attribute of a declaration, reported at the attribute when it does not
 // parse as the declared type.
-std::optional<Value> literalOf(const AttributeDef& a, ValueType t, const std::string& what, Diagnostics& diag) {
+std::optional<Value> literalOf(const AttributeDef& a, ValueType t, const std::string& what,
+                               Diagnostics& diag) {
   auto v = parseLiteral(t, a.value);
-  if (!v) diag.error(a.where, "'" + a.value + "' is not a valid " + std::string(toString(t)) + " for " + what);
+  if (!v)
+    diag.error(a.where,
+               "'" + a.value + "' is not a valid " + std::string(toString(t)) + " for " + what);
   return v;
 }
 
@@ -46,7 +52,8 @@ std::optional<Value> literalOf(const AttributeDef& a, ValueType t, const std::st
 std::optional<ValueType> OptionCompiler::declaredType(const NodeDef& decl) {
   const AttributeDef* t = decl.attribute("type");
   if (!t) {
-    ctx_.diag().error(decl.where, "<" + decl.tag + " name=\"" + decl.attributeOr("name") + "\"> needs a type",
+    ctx_.diag().error(decl.where,
+                      "<" + decl.tag + " name=\"" + decl.attributeOr("name") + "\"> needs a type",
                       std::string("one of ") + kTypes);
     return std::nullopt;
   }
@@ -58,7 +65,8 @@ std::optional<ValueType> OptionCompiler::declaredType(const NodeDef& decl) {
   return type;
 }
 
-bool OptionCompiler::declareName(const std::string& name, const SourceLocation& where, const char* what) {
+bool OptionCompiler::declareName(const std::string& name, const SourceLocation& where,
+                                 const char* what) {
   if (!isIdentifier(name)) {
     ctx_.diag().error(where, std::string(what) + " name '" + name + "' is not an identifier",
                       "use letters, digits and _, starting with a letter");
@@ -101,11 +109,14 @@ void OptionCompiler::compileArguments() {
       a.source = ctx_.key(a.name, *type, given ? given->where : callSite_.where);
     } else if (!a.hasDefault && !decl->attribute("default")) {
       if (isMain)
-        diag.error(decl->where, "argument '" + a.name + "' of the main state machine '" + id_ + "' needs a default",
-                   "the main behaviour has no call site that could give it");
+        diag.error(
+            decl->where,
+            "argument '" + a.name + "' of the main state machine '" + id_ + "' needs a default",
+            "the main behaviour has no call site that could give it");
       else
-        diag.error(callSite_.where, "<SubTree ID=\"" + id_ + "\"> is missing the required argument '" + a.name +
-                                        "' (" + std::string(toString(*type)) + ")",
+        diag.error(callSite_.where,
+                   "<SubTree ID=\"" + id_ + "\"> is missing the required argument '" + a.name +
+                       "' (" + std::string(toString(*type)) + ")",
                    "declared at " + decl->where.str());
     }
     spec_->arguments.push_back(a);
@@ -115,7 +126,8 @@ void OptionCompiler::compileArguments() {
 void OptionCompiler::declareLocals() {
   Diagnostics& diag = ctx_.diag();
   const SourceLocation builtin{};  // line 0 marks a built-in in declareName's message
-  for (const char* n : {"state_time", "option_time", "action_done", "action_aborted"}) names_.emplace(n, builtin);
+  for (const char* n : {"state_time", "option_time", "action_done", "action_aborted"})
+    names_.emplace(n, builtin);
   BuiltinSlots& b = spec_->builtins;
   b.stateTime = ctx_.localKey("state_time", ValueType::Double, def_.where);
   b.optionTime = ctx_.localKey("option_time", ValueType::Double, def_.where);
@@ -148,8 +160,9 @@ void OptionCompiler::declareLocals() {
       c.param = params.find(param->value);
       if (c.param != kNoParam && params.spec(c.param).type != *type) {
         diag.error(param->where, "parameter '" + param->value + "' is a " +
-                                     std::string(toString(params.spec(c.param).type)) + ", constant '" + c.name +
-                                     "' is a " + std::string(toString(*type)));
+                                     std::string(toString(params.spec(c.param).type)) +
+                                     ", constant '" + c.name + "' is a " +
+                                     std::string(toString(*type)));
         continue;
       }
       if (c.param == kNoParam && value) {
@@ -162,15 +175,15 @@ void OptionCompiler::declareLocals() {
         c.param = params.declare(ps);
       }
       if (c.param == kNoParam) {
-        diag.error(param->where, "unknown parameter '" + param->value + "'",
-                   [&] {
-                     std::string h = didYouMean(param->value, params.names());
-                     return h.empty() ? "give value=\"...\" as its default to declare it here" : h;
-                   }());
+        diag.error(param->where, "unknown parameter '" + param->value + "'", [&] {
+          std::string h = didYouMean(param->value, params.names());
+          return h.empty() ? "give value=\"...\" as its default to declare it here" : h;
+        }());
         continue;
       }
     } else if (!value) {
-      diag.error(decl->where, "<Constant name=\"" + c.name + "\"> needs value=\"...\" or param=\"...\"");
+      diag.error(decl->where,
+                 "<Constant name=\"" + c.name + "\"> needs value=\"...\" or param=\"...\"");
       continue;
     }
     c.local = ctx_.localKey(c.name, *type, decl->where);

@@ -4,7 +4,8 @@
 
 namespace libero {
 
-SelectOption::SelectOption(const NodeInfo& info, std::vector<std::unique_ptr<Behavior>> options) : Behavior(info) {
+SelectOption::SelectOption(const NodeInfo& info, std::vector<std::unique_ptr<Behavior>> options)
+    : Behavior(info) {
   children_ = std::move(options);
   // The compiler admits only state-machine references here, so every child is an Option.
   for (auto& c : children_) options_.push_back(static_cast<Option*>(c.get()));
@@ -20,7 +21,8 @@ Status SelectOption::onTick(TickContext& ctx) {
     last = options_[i]->tickFromSelect(ctx);
     if (options_[i]->stateKind() != StateKind::Initial) {
       selected_ = static_cast<int>(i);
-      for (std::size_t j = i + 1; j < options_.size(); ++j) Option::stopNode(*options_[j], true, ctx);
+      for (std::size_t j = i + 1; j < options_.size(); ++j)
+        Option::stopNode(*options_[j], true, ctx);
       break;
     }
   }

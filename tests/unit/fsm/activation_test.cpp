@@ -18,8 +18,10 @@ const char* kTwoStep = R"(<StateMachine ID="M">
 
 }  // namespace
 
-TEST_CASE("An option not called in the previous cycle restarts in its initial state with fresh times and variables",
-          "[fsm][reset]") {
+TEST_CASE(
+    "An option not called in the previous cycle restarts in its initial state with fresh times and "
+    "variables",
+    "[fsm][reset]") {
   Fixture f;
   LOAD(f, doc(kTwoStep));
   f.script("go", {Status::Success, Status::Failure});
@@ -76,26 +78,33 @@ TEST_CASE("halt halts the running action's nodes and resets to the initial state
 
 TEST_CASE("A tree parent that stops an option halts its action", "[fsm][halt]") {
   Fixture f;
-  LOAD(f, doc(R"(<BehaviorTree ID="T"><Sequence><SubTree ID="M"/><Act name="After"/></Sequence></BehaviorTree>
+  LOAD(
+      f,
+      doc(R"(<BehaviorTree ID="T"><Sequence><SubTree ID="M"/><Act name="After"/></Sequence></BehaviorTree>
   <StateMachine ID="M">
     <InitialState name="a"><Transition><Goto state="b"/></Transition></InitialState>
     <State name="b"><Action><Act name="B"/></Action></State>
-  </StateMachine>)", "T"));
+  </StateMachine>)",
+          "T"));
   f.script("B", {Status::Running});
   f.tick();
   f.root().halt(f.ctx);
   CHECK(f.journal.str() == "start:B halt:B");
 }
 
-TEST_CASE("A state's action can run a tree, and a tree leaf can be a state machine", "[fsm][nesting]") {
+TEST_CASE("A state's action can run a tree, and a tree leaf can be a state machine",
+          "[fsm][nesting]") {
   Fixture f;
-  LOAD(f, doc(R"(<BehaviorTree ID="T"><Sequence><Act name="Before"/><SubTree ID="M"/></Sequence></BehaviorTree>
+  LOAD(
+      f,
+      doc(R"(<BehaviorTree ID="T"><Sequence><Act name="Before"/><SubTree ID="M"/></Sequence></BehaviorTree>
   <BehaviorTree ID="Inner"><Sequence><Act name="I1"/><Act name="I2"/></Sequence></BehaviorTree>
   <StateMachine ID="M">
     <InitialState name="a"><Transition><Goto state="t" if="action_done"/></Transition>
       <Action><SubTree ID="Inner"/></Action></InitialState>
     <TargetState name="t"/>
-  </StateMachine>)", "T"));
+  </StateMachine>)",
+          "T"));
   CHECK(f.tick() == Status::Running);  // Inner succeeds; M sees it next cycle
   CHECK(f.tick() == Status::Success);
   CHECK(f.journal.str() == "start:Before start:I1 start:I2");  // t has no action
@@ -123,8 +132,9 @@ const char* kSelect = R"(<StateMachine ID="M">
 
 }  // namespace
 
-TEST_CASE("SelectOption calls the options in order and stops at the first that leaves its initial state",
-          "[fsm][select]") {
+TEST_CASE(
+    "SelectOption calls the options in order and stops at the first that leaves its initial state",
+    "[fsm][select]") {
   Fixture f;
   LOAD(f, doc(kSelect));
   f.script("c1", {Status::Failure});
@@ -187,7 +197,8 @@ TEST_CASE("SelectOption with every option refusing runs each initial action", "[
 
 // ---- arguments, constants ---------------------------------------------------------------------
 
-TEST_CASE("Arguments come from call-site literals, keys or defaults, and are copied by value", "[fsm][arguments]") {
+TEST_CASE("Arguments come from call-site literals, keys or defaults, and are copied by value",
+          "[fsm][arguments]") {
   Fixture f;
   LOAD(f, doc(R"(<StateMachine ID="M">
     <InitialState name="a"><Action>
@@ -209,7 +220,8 @@ TEST_CASE("Arguments come from call-site literals, keys or defaults, and are cop
   CHECK(number(f, "s") == Approx(2.0));  // the caller's key is untouched
 }
 
-TEST_CASE("Constants come from a literal or from a parameter, read on activation", "[fsm][constants]") {
+TEST_CASE("Constants come from a literal or from a parameter, read on activation",
+          "[fsm][constants]") {
   Fixture f;
   LOAD(f, doc(R"(<StateMachine ID="M">
     <Constant name="k" type="double" value="0.25"/>
@@ -229,8 +241,10 @@ TEST_CASE("Constants come from a literal or from a parameter, read on activation
   CHECK(number(f, "p_out") == Approx(3.0));  // re-read on the next activation
 }
 
-TEST_CASE("The activation graph lists the options called this cycle with depth, state, times and arguments",
-          "[fsm][graph]") {
+TEST_CASE(
+    "The activation graph lists the options called this cycle with depth, state, times and "
+    "arguments",
+    "[fsm][graph]") {
   Fixture f;
   LOAD(f, doc(R"(<StateMachine ID="M">
     <Variable name="n" type="int" init="3"/>
@@ -256,7 +270,8 @@ TEST_CASE("The activation graph lists the options called this cycle with depth, 
   CHECK(f.root().detail() == "b");
 }
 
-TEST_CASE("adoptState keeps the state name and times of an option reloaded unchanged", "[fsm][reload]") {
+TEST_CASE("adoptState keeps the state name and times of an option reloaded unchanged",
+          "[fsm][reload]") {
   const std::string v1 = doc(R"(<StateMachine ID="M">
     <InitialState name="a"><Transition><Goto state="b"/></Transition></InitialState>
     <State name="b"/><State name="c"/>

@@ -20,7 +20,6 @@ struct World {
 };
 World* gWorld = nullptr;
 
-
 class StandInCondition final : public SyncSkill {
  public:
   explicit StandInCondition(NodeConfig& c) : SyncSkill(c) {
@@ -32,13 +31,13 @@ class StandInCondition final : public SyncSkill {
   Status evaluate(TickContext& ctx) override {
     const World& w = *gWorld;
     const std::string& id = info().id;
-    bool r = id == "IsPenalized"             ? w.penalized
-             : id == "HasFallen"             ? w.fallen
-             : id == "BallSeen"              ? w.ballSeen
-             : id == "BallLost"              ? !w.ballSeen
-             : id == "BallCloserThan"        ? w.ballSeen && w.ballDistance < distance_.get(ctx)
-             : id == "AwayFromGoalPosition"  ? w.awayFromGoal && tolerance_.get(ctx) > 0
-                                             : false;
+    bool r = id == "IsPenalized"            ? w.penalized
+             : id == "HasFallen"            ? w.fallen
+             : id == "BallSeen"             ? w.ballSeen
+             : id == "BallLost"             ? !w.ballSeen
+             : id == "BallCloserThan"       ? w.ballSeen && w.ballDistance < distance_.get(ctx)
+             : id == "AwayFromGoalPosition" ? w.awayFromGoal && tolerance_.get(ctx) > 0
+                                            : false;
     return r ? Status::Success : Status::Failure;
   }
   Input<double> distance_, tolerance_;
@@ -77,14 +76,33 @@ class StandInAction final : public Skill {
 void addStandIns(Registry& r) {
   for (const char* id : {"IsPenalized", "HasFallen", "BallSeen", "BallLost"})
     r.addSkill<StandInCondition>({id, NodeCategory::Condition, "stand-in", {}, {}, "test", 0, 0});
-  r.addSkill<StandInCondition>({"BallCloserThan", NodeCategory::Condition, "stand-in",
-                                {inputPort("distance", ValueType::Double, "m")}, {}, "test", 0, 0});
-  r.addSkill<StandInCondition>({"AwayFromGoalPosition", NodeCategory::Condition, "stand-in",
-                                {inputPort("tolerance", ValueType::Double, "m", std::string("0.3"))}, {}, "test", 0, 0});
+  r.addSkill<StandInCondition>({"BallCloserThan",
+                                NodeCategory::Condition,
+                                "stand-in",
+                                {inputPort("distance", ValueType::Double, "m")},
+                                {},
+                                "test",
+                                0,
+                                0});
+  r.addSkill<StandInCondition>(
+      {"AwayFromGoalPosition",
+       NodeCategory::Condition,
+       "stand-in",
+       {inputPort("tolerance", ValueType::Double, "m", std::string("0.3"))},
+       {},
+       "test",
+       0,
+       0});
   for (const char* id : {"Stand", "LookAround", "Kick", "GetUp", "GoToGoalPosition", "TrackBall"})
     r.addSkill<StandInAction>({id, NodeCategory::Action, "stand-in", {}, {}, "test", 0, 0});
-  r.addSkill<StandInAction>({"WalkToBall", NodeCategory::Action, "stand-in",
-                             {inputPort("speed", ValueType::Double, "m/s", std::string("0.5"))}, {}, "test", 0, 0});
+  r.addSkill<StandInAction>({"WalkToBall",
+                             NodeCategory::Action,
+                             "stand-in",
+                             {inputPort("speed", ValueType::Double, "m/s", std::string("0.5"))},
+                             {},
+                             "test",
+                             0,
+                             0});
 }
 
 std::string readTree(const std::string& name) {
@@ -118,8 +136,9 @@ struct Run {
 
 }  // namespace
 
-TEST_CASE("Example nao2012_field_player: initial, four approach bands, atBall, kick, back to initial",
-          "[fsm][examples]") {
+TEST_CASE(
+    "Example nao2012_field_player: initial, four approach bands, atBall, kick, back to initial",
+    "[fsm][examples]") {
   Run r("nao2012_field_player.xml");
   r.tick(10);  // 1 s: still localizing, although the ball is seen
   CHECK(r.f.root().detail() == "initial");
@@ -131,13 +150,16 @@ TEST_CASE("Example nao2012_field_player: initial, four approach bands, atBall, k
     r.tick(3);
   }
   r.tick(5);
-  CHECK(r.states == std::vector<std::string>{"initial", "seeBall_far1", "seeBall_far2", "seeBall_far3",
-                                             "seeBall_far4", "atBall", "kick", "initial"});
-  CHECK(std::find(r.world.log.begin(), r.world.log.end(), "start:WalkToBall(0.8)") != r.world.log.end());
+  CHECK(r.states == std::vector<std::string>{"initial", "seeBall_far1", "seeBall_far2",
+                                             "seeBall_far3", "seeBall_far4", "atBall", "kick",
+                                             "initial"});
+  CHECK(std::find(r.world.log.begin(), r.world.log.end(), "start:WalkToBall(0.8)") !=
+        r.world.log.end());
   CHECK(std::find(r.world.log.begin(), r.world.log.end(), "start:Kick") != r.world.log.end());
 }
 
-TEST_CASE("Example nao2012_field_player: penalized and fallen override every state", "[fsm][examples]") {
+TEST_CASE("Example nao2012_field_player: penalized and fallen override every state",
+          "[fsm][examples]") {
   Run r("nao2012_field_player.xml");
   r.world.ballSeen = true;
   r.tick(25);
@@ -146,7 +168,8 @@ TEST_CASE("Example nao2012_field_player: penalized and fallen override every sta
   r.tick();
   CHECK(r.f.root().detail() == "penalized");
   CHECK(r.world.log.back() == "start:Stand");
-  CHECK(std::find(r.world.log.begin(), r.world.log.end(), "halt:WalkToBall(1)") != r.world.log.end());
+  CHECK(std::find(r.world.log.begin(), r.world.log.end(), "halt:WalkToBall(1)") !=
+        r.world.log.end());
   r.tick(5);
   CHECK(r.f.root().detail() == "penalized");
   r.world.penalized = false;
@@ -173,5 +196,6 @@ TEST_CASE("Example nao2012_goalie: initial, then badPos and goodPos in turn", "[
   r.world.penalized = true;
   r.tick();
   CHECK(r.f.root().detail() == "penalized");
-  CHECK(r.states == std::vector<std::string>{"initial", "badPos", "goodPos", "badPos", "penalized"});
+  CHECK(r.states ==
+        std::vector<std::string>{"initial", "badPos", "goodPos", "badPos", "penalized"});
 }

@@ -11,11 +11,11 @@
 #include <vector>
 
 // Builds `xml` into fixture f, failing the test with the diagnostics when it does not build.
-#define LOAD(f, xml)                \
-  do {                              \
+#define LOAD(f, xml)                    \
+  do {                                  \
     const bool loaded_ = (f).load(xml); \
-    INFO((f).diag.str());           \
-    REQUIRE(loaded_);               \
+    INFO((f).diag.str());               \
+    REQUIRE(loaded_);                   \
   } while (0)
 
 namespace libero::test {
@@ -37,7 +37,8 @@ inline double number(Fixture& f, const std::string& key) {
   return -1e9;
 }
 
-inline const ActivationEntry* find(const std::vector<ActivationEntry>& g, const std::string& option) {
+inline const ActivationEntry* find(const std::vector<ActivationEntry>& g,
+                                   const std::string& option) {
   for (const auto& e : g)
     if (e.option == option) return &e;
   return nullptr;
@@ -47,7 +48,8 @@ struct TransitionLog : TraceSink {
   std::vector<std::string> lines;  // "M: a -> b (reason)"
   void transition(const NodeInfo& option, std::string_view from, std::string_view to,
                   std::string_view reason) override {
-    lines.push_back(option.id + ": " + std::string(from) + " -> " + std::string(to) + " (" + std::string(reason) + ")");
+    lines.push_back(option.id + ": " + std::string(from) + " -> " + std::string(to) + " (" +
+                    std::string(reason) + ")");
   }
 };
 

@@ -25,7 +25,8 @@ TEST_CASE("Load error: a goto to an unknown state, with did-you-mean", "[fsm][er
   <InitialState name="search"><Transition><Goto state="aproach"/></Transition></InitialState>
   <State name="approach"/>
 </StateMachine>)");
-  CHECK_THAT(e, Catch::Contains("test.xml:3:49: error: unknown state 'aproach' in state machine 'M'"));
+  CHECK_THAT(e,
+             Catch::Contains("test.xml:3:49: error: unknown state 'aproach' in state machine 'M'"));
   CHECK_THAT(e, Catch::Contains("did you mean 'approach'?"));
 }
 
@@ -41,7 +42,8 @@ TEST_CASE("Load error: two initial states", "[fsm][errors]") {
   <InitialState name="a"/>
   <InitialState name="b"/>
 </StateMachine>)");
-  CHECK_THAT(e, Catch::Contains("test.xml:4:3: error: state machine 'M' has a second <InitialState> 'b'"));
+  CHECK_THAT(
+      e, Catch::Contains("test.xml:4:3: error: state machine 'M' has a second <InitialState> 'b'"));
   CHECK_THAT(e, Catch::Contains("the first is 'a' at test.xml:3:3"));
 }
 
@@ -50,7 +52,8 @@ TEST_CASE("Load error: duplicate state names", "[fsm][errors]") {
   <InitialState name="a"/>
   <State name="a"/>
 </StateMachine>)");
-  CHECK_THAT(e, Catch::Contains("test.xml:4:10: error: duplicate state name 'a' in state machine 'M'"));
+  CHECK_THAT(
+      e, Catch::Contains("test.xml:4:10: error: duplicate state name 'a' in state machine 'M'"));
   CHECK_THAT(e, Catch::Contains("first declared at test.xml:3:3"));
 }
 
@@ -72,8 +75,8 @@ TEST_CASE("Load error: a missing required argument is reported at the call site"
   <Argument name="speed" type="double"/>
   <InitialState name="s"/>
 </StateMachine>)");
-  CHECK_THAT(e, Catch::Contains(
-                    "test.xml:3:34: error: <SubTree ID=\"Approach\"> is missing the required argument 'speed' (double)"));
+  CHECK_THAT(e, Catch::Contains("test.xml:3:34: error: <SubTree ID=\"Approach\"> is missing the "
+                                "required argument 'speed' (double)"));
   CHECK_THAT(e, Catch::Contains("declared at test.xml:6:3"));
 }
 
@@ -93,7 +96,8 @@ TEST_CASE("Load error: a default of the wrong type", "[fsm][errors]") {
   <Argument name="speed" type="double" default="quick"/>
   <InitialState name="a"/>
 </StateMachine>)");
-  CHECK_THAT(e, Catch::Contains("test.xml:3:40: error: 'quick' is not a valid double for the default of argument 'speed'"));
+  CHECK_THAT(e, Catch::Contains("test.xml:3:40: error: 'quick' is not a valid double for the "
+                                "default of argument 'speed'"));
 }
 
 TEST_CASE("Load error: recursion between options", "[fsm][errors]") {
@@ -112,7 +116,8 @@ TEST_CASE("Load error: unknown elements, attributes and types", "[fsm][errors]")
   <Variable name="y" type="integer"/>
   <InitialState name="a" kind="x"><Transition><Goto state="a" if="action_done"><Check/></Goto></Transition></InitialState>
 </StateMachine>)");
-  CHECK_THAT(e, Catch::Contains("test.xml:3:3: error: <Varible> is not an element of a <StateMachine> (did you mean 'Variable'?)"));
+  CHECK_THAT(e, Catch::Contains("test.xml:3:3: error: <Varible> is not an element of a "
+                                "<StateMachine> (did you mean 'Variable'?)"));
   CHECK_THAT(e, Catch::Contains("test.xml:4:22: error: unknown type 'integer'"));
   CHECK_THAT(e, Catch::Contains("test.xml:5:26: error: <InitialState> has no attribute 'kind'"));
   CHECK_THAT(e, Catch::Contains("error: <Goto> has both an if attribute and a condition node"));
@@ -125,8 +130,10 @@ TEST_CASE("Load error: a name declared twice, or shadowing a built-in", "[fsm][e
   <Variable name="state_time" type="double"/>
   <InitialState name="a"/>
 </StateMachine>)");
-  CHECK_THAT(e, Catch::Contains("test.xml:4:3: error: 'n' is declared twice in state machine 'M' (first declared at test.xml:3:3)"));
-  CHECK_THAT(e, Catch::Contains("test.xml:5:3: error: 'state_time' is declared twice in state machine 'M' ('state_time' is a built-in symbol)"));
+  CHECK_THAT(e, Catch::Contains("test.xml:4:3: error: 'n' is declared twice in state machine 'M' "
+                                "(first declared at test.xml:3:3)"));
+  CHECK_THAT(e, Catch::Contains("test.xml:5:3: error: 'state_time' is declared twice in state "
+                                "machine 'M' ('state_time' is a built-in symbol)"));
 }
 
 TEST_CASE("Load error: a constant naming an unknown parameter without a default", "[fsm][errors]") {
@@ -141,11 +148,14 @@ TEST_CASE("Load error: SelectOption lists state machines only", "[fsm][errors]")
   std::string e = errors(R"(<StateMachine ID="M">
   <InitialState name="a"><Action><SelectOption><Act name="A"/></SelectOption></Action></InitialState>
 </StateMachine>)");
-  CHECK_THAT(e, Catch::Contains("test.xml:3:48: error: <SelectOption> lists state machines only, found <Act>"));
+  CHECK_THAT(e, Catch::Contains(
+                    "test.xml:3:48: error: <SelectOption> lists state machines only, found <Act>"));
 }
 
 TEST_CASE("A state without an action is fine", "[fsm][errors]") {
   Fixture f;
-  LOAD(f, doc(R"(<StateMachine ID="M"><InitialState name="a"/><TargetState name="done"/></StateMachine>)"));
+  LOAD(
+      f,
+      doc(R"(<StateMachine ID="M"><InitialState name="a"/><TargetState name="done"/></StateMachine>)"));
   CHECK(f.tick() == Status::Running);
 }

@@ -14,10 +14,10 @@ bool luaAvailable() {
   return f.load(doc(R"(<BehaviorTree ID="M"><Act _skipIf="false"/></BehaviorTree>)"));
 }
 
-#define REQUIRE_LUA()                                       \
-  if (!luaAvailable()) {                                    \
+#define REQUIRE_LUA()                                         \
+  if (!luaAvailable()) {                                      \
     WARN("scripts are not available in this build: skipped"); \
-    return;                                                 \
+    return;                                                   \
   }
 
 }  // namespace

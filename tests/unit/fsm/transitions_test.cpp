@@ -6,8 +6,10 @@
 using namespace libero;
 using namespace libero::test;
 
-TEST_CASE("Status mapping: RUNNING in initial and normal states, SUCCESS in a target state, FAILURE in an aborted state",
-          "[fsm][status]") {
+TEST_CASE(
+    "Status mapping: RUNNING in initial and normal states, SUCCESS in a target state, FAILURE in "
+    "an aborted state",
+    "[fsm][status]") {
   Fixture f;
   LOAD(f, doc(R"(<StateMachine ID="M">
     <InitialState name="a"><Transition><Goto state="n"><Check name="toN"/></Goto></Transition></InitialState>
@@ -28,7 +30,8 @@ TEST_CASE("Status mapping: RUNNING in initial and normal states, SUCCESS in a ta
   CHECK(f.root().detail() == "x");
 }
 
-TEST_CASE("A goto runs the new state's action in the same cycle, but not its transition", "[fsm][goto]") {
+TEST_CASE("A goto runs the new state's action in the same cycle, but not its transition",
+          "[fsm][goto]") {
   Fixture f;
   LOAD(f, doc(R"(<StateMachine ID="M">
     <InitialState name="a"><Transition><Goto state="b"/></Transition><Action><Act name="A"/></Action></InitialState>
@@ -58,8 +61,10 @@ TEST_CASE("At most one transition per call", "[fsm][goto]") {
   CHECK(seen == "bcab");
 }
 
-TEST_CASE("The common transition runs first; any goto in it, even to the current state, skips the state's own transition",
-          "[fsm][common]") {
+TEST_CASE(
+    "The common transition runs first; any goto in it, even to the current state, skips the "
+    "state's own transition",
+    "[fsm][common]") {
   Fixture f;
   LOAD(f, doc(R"(<StateMachine ID="M">
     <CommonTransition><Goto state="a"><Check name="common"/></Goto></CommonTransition>
@@ -158,7 +163,8 @@ TEST_CASE("state_time and option_time are seconds of the platform clock", "[fsm]
   CHECK(g[0].optionTime == Approx(2.5));
 }
 
-TEST_CASE("Built-ins are option-local blackboard keys written before the transitions", "[fsm][builtins]") {
+TEST_CASE("Built-ins are option-local blackboard keys written before the transitions",
+          "[fsm][builtins]") {
   Fixture f;
   LOAD(f, doc(R"(<StateMachine ID="M">
     <InitialState name="a"><Transition><Goto state="b" if="state_time >= 2"/></Transition>
@@ -210,7 +216,8 @@ TEST_CASE("action_aborted: the last node of the previous call's action failed", 
   CHECK(f.root().detail() == "failed");
 }
 
-TEST_CASE("action_done of a sub-option: it is in a target state, seen one cycle later", "[fsm][builtins]") {
+TEST_CASE("action_done of a sub-option: it is in a target state, seen one cycle later",
+          "[fsm][builtins]") {
   Fixture f;
   LOAD(f, doc(R"(<StateMachine ID="M">
     <InitialState name="a"><Transition><Goto state="b" if="action_done"/></Transition>
@@ -229,8 +236,10 @@ TEST_CASE("action_done of a sub-option: it is in a target state, seen one cycle 
   CHECK(f.root().detail() == "b");
 }
 
-TEST_CASE("No inheritance: an option that calls nothing has action_done false even after a finished sibling",
-          "[fsm][builtins][difference]") {
+TEST_CASE(
+    "No inheritance: an option that calls nothing has action_done false even after a finished "
+    "sibling",
+    "[fsm][builtins][difference]") {
   Fixture f;
   LOAD(f, doc(R"(<StateMachine ID="M">
     <InitialState name="a"><Action><SubTree ID="Done"/><SubTree ID="Leaf"/></Action></InitialState>
