@@ -100,6 +100,16 @@ Status Fixture::tick() {
   return s;
 }
 
+void Fixture::addTestAction(const std::string& id) {
+  NodeManifest m{id, NodeCategory::Action, "scripted test action", {}, {}, "test", 0, 0};
+  registry.addSkill<ScriptedAction>(m);
+}
+
+void Fixture::addTestCondition(const std::string& id) {
+  NodeManifest m{id, NodeCategory::Condition, "scripted test condition", {}, {}, "test", 0, 0};
+  registry.addSkill<ScriptedCondition>(m);
+}
+
 void Fixture::script(const std::string& name, std::vector<Status> statuses) {
   journal.script[name] = std::deque<Status>(statuses.begin(), statuses.end());
 }

@@ -42,6 +42,10 @@ class Fixture {
   // Queue the statuses the skill instance named `name` returns on its next ticks
   // (after the queue runs out it repeats the last one; default SUCCESS).
   void script(const std::string& name, std::vector<Status> statuses);
+  // Registers more scripted test skills under other IDs (stand-ins for skills that a plugin
+  // provides later): a stateful action like Act, or a synchronous condition like Check.
+  void addTestAction(const std::string& id);
+  void addTestCondition(const std::string& id);
 
   Registry registry;
   BlackboardSchema schema;
