@@ -67,8 +67,10 @@ struct Setup {
 
   explicit Setup(int n) {
     registerBuiltinNodes(registry);
-    registry.addSkill<Constant<Status::Failure>>({"No", NodeCategory::Condition, "false", {}, {}, "bench", 0, 0});
-    registry.addSkill<Constant<Status::Success>>({"Yes", NodeCategory::Condition, "true", {}, {}, "bench", 0, 0});
+    registry.addSkill<Constant<Status::Failure>>(
+        {"No", NodeCategory::Condition, "false", {}, {}, "bench", 0, 0});
+    registry.addSkill<Constant<Status::Success>>(
+        {"Yes", NodeCategory::Condition, "true", {}, {}, "bench", 0, 0});
     registry.addSkill<Run>({"Run", NodeCategory::Action, "always RUNNING", {}, {}, "bench", 0, 0});
     std::string xml = "<root BTCPP_format=\"4\"><Arbitrator ID=\"M\" policy=\"priority\">";
     for (int k = 0; k + 1 < n; ++k)
@@ -91,7 +93,8 @@ struct Setup {
     root = program->instantiate();
     // Children per option: [invoke node][commit node][body].
     auto kids = root->children();
-    for (int k = 0; k + 1 < n; ++k) conditions.push_back(kids[static_cast<std::size_t>(2 * k)].get());
+    for (int k = 0; k + 1 < n; ++k)
+      conditions.push_back(kids[static_cast<std::size_t>(2 * k)].get());
     conditions.push_back(kids[kids.size() - 2].get());  // Last's commitment
     body = kids.back().get();
     root->tick(ctx);  // Last becomes the intention
@@ -143,7 +146,8 @@ class Collecting final : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
   }
   std::set<std::string> medians;
-  std::map<std::string, double> ns;    // CPU time, ns: the figure (wall time counts other processes too)
+  std::map<std::string, double>
+      ns;  // CPU time, ns: the figure (wall time counts other processes too)
   std::map<std::string, double> wall;  // wall time, ns, printed for reference
 };
 
@@ -153,14 +157,18 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   Collecting reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::printf("\narbitration overhead per option = (arbitrator tick - conditions alone) / N, CPU time\n");
+  std::printf(
+      "\narbitration overhead per option = (arbitrator tick - conditions alone) / N, CPU time\n");
   for (int n : {4, 16, 64}) {
     const std::string arg = "/" + std::to_string(n);
-    auto a = reporter.ns.find("BM_PriorityArbitrator" + arg), c = reporter.ns.find("BM_ConditionsAlone" + arg);
+    auto a = reporter.ns.find("BM_PriorityArbitrator" + arg),
+         c = reporter.ns.find("BM_ConditionsAlone" + arg);
     if (a == reporter.ns.end() || c == reporter.ns.end()) continue;
     const double wa = reporter.wall[a->first], wc = reporter.wall[c->first];
-    std::printf("N=%-3d arbitrator %8.1f ns  conditions %8.1f ns  overhead/option %6.2f ns (budget 15)  [wall: %.2f ns]\n",
-                n, a->second, c->second, (a->second - c->second) / n, (wa - wc) / n);
+    std::printf(
+        "N=%-3d arbitrator %8.1f ns  conditions %8.1f ns  overhead/option %6.2f ns (budget 15)  "
+        "[wall: %.2f ns]\n",
+        n, a->second, c->second, (a->second - c->second) / n, (wa - wc) / n);
   }
   benchmark::Shutdown();
   return 0;

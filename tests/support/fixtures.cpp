@@ -47,7 +47,8 @@ class ScriptedCondition final : public SyncSkill {
 // Copies its double input to its double output: the leaf of the port tests and benchmarks.
 class CopyValue final : public SyncSkill {
  public:
-  explicit CopyValue(NodeConfig& c) : SyncSkill(c), in_(c.input<double>("in")), out_(c.output<double>("out")) {}
+  explicit CopyValue(NodeConfig& c)
+      : SyncSkill(c), in_(c.input<double>("in")), out_(c.output<double>("out")) {}
 
  private:
   Status evaluate(TickContext& ctx) override {
@@ -67,7 +68,8 @@ Fixture::Fixture() {
   action.id = "Act";
   action.ports = {inputPort("value", ValueType::Any, "anything", std::string("0"))};
   registry.addSkill<ScriptedAction>(action);
-  NodeManifest cond{"Check", NodeCategory::Condition, "scripted test condition", {}, {}, "test", 0, 0};
+  NodeManifest cond{"Check", NodeCategory::Condition, "scripted test condition", {}, {}, "test", 0,
+                    0};
   registry.addSkill<ScriptedCondition>(cond);
   NodeManifest copy{"Copy", NodeCategory::Action, "out = in + 1", {}, {}, "test", 0, 0};
   copy.ports = {inputPort("in", ValueType::Double, "input", std::string("0")),

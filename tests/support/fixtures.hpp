@@ -17,7 +17,7 @@ namespace libero::test {
 
 // What the scripted skills did, shared by every instance in one fixture.
 struct Journal {
-  std::vector<std::string> events;  // "start:A", "run:A", "halt:A"
+  std::vector<std::string> events;                   // "start:A", "run:A", "halt:A"
   std::map<std::string, std::deque<Status>> script;  // statuses a skill named by `name` returns
   std::string str() const {
     std::string s;

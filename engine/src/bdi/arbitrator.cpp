@@ -34,7 +34,8 @@ Arbitrator::Arbitrator(const ArbitratorSpec& spec, std::vector<std::unique_ptr<B
     o.body = children_[static_cast<std::size_t>(os.body)].get();
     if (os.bodyIsArbitrator) {
       o.bodyArbitrator = dynamic_cast<Arbitrator*>(o.body);
-      if (!o.bodyArbitrator) throw std::logic_error("option " + os.name + ": body is not an arbitrator");
+      if (!o.bodyArbitrator)
+        throw std::logic_error("option " + os.name + ": body is not an arbitrator");
     }
     if (os.update >= 0) o.update = children_[static_cast<std::size_t>(os.update)].get();
     o.invoke = condition(os.invoke);
@@ -72,9 +73,7 @@ bool Arbitrator::test(Condition& c, Option& o, bool commitment, TickContext& ctx
       v = b && *b;
       break;
     }
-    case ConditionKind::Script:
-      try {
-        v = c.script->test(ctx);
+    case ConditionKind::Script: try { v = c.script->test(ctx);
       } catch (const ScriptError& e) {
         reportError(ctx, &info(), e.what());  // a failing condition counts as false
       }
@@ -82,8 +81,10 @@ bool Arbitrator::test(Condition& c, Option& o, bool commitment, TickContext& ctx
     case ConditionKind::Node: {
       // A condition is a question, not an activity: it is asked afresh every cycle.
       const Status s = c.node->tick(ctx);
-      if (s == Status::Running) c.node->halt(ctx);
-      else c.node->reset();
+      if (s == Status::Running)
+        c.node->halt(ctx);
+      else
+        c.node->reset();
       v = s == Status::Success;
       break;
     }
@@ -102,9 +103,7 @@ double Arbitrator::utility(int k, TickContext& ctx) {
     case UtilitySpec::Kind::Entry:
       if (const double* d = ctx.blackboard->get<double>(u.slot)) v = *d;
       break;
-    case UtilitySpec::Kind::Script:
-      try {
-        v = u.script->number(ctx);
+    case UtilitySpec::Kind::Script: try { v = u.script->number(ctx);
       } catch (const ScriptError& e) {
         reportError(ctx, &info(), e.what());
       }
@@ -125,7 +124,8 @@ bool Arbitrator::invocation(TickContext& ctx) {
 bool Arbitrator::commitment(TickContext& ctx) {
   prepare(ctx);
   if (spec_->policy == Policy::Sequence)
-    return current_ >= 0 && (committed(current_, ctx) || nextStage(current_ + 1, ctx).kind == NextKind::Stage);
+    return current_ >= 0 &&
+           (committed(current_, ctx) || nextStage(current_ + 1, ctx).kind == NextKind::Stage);
   if (current_ >= 0 && committed(current_, ctx)) return true;
   return invocation(ctx);
 }
@@ -174,7 +174,8 @@ std::string Arbitrator::detail() const {
 
 bool Arbitrator::adoptState(Behavior& previous) {
   auto* old = dynamic_cast<Arbitrator*>(&previous);
-  if (!old || old->spec_->policy != spec_->policy || old->options_.size() != options_.size()) return false;
+  if (!old || old->spec_->policy != spec_->policy || old->options_.size() != options_.size())
+    return false;
   for (std::size_t i = 0; i < options_.size(); ++i)
     if (old->options_[i].spec->name != options_[i].spec->name) return false;
   current_ = old->current_;

@@ -81,8 +81,12 @@ class Arbitrator final : public Behavior {
 
   void prepare(TickContext& ctx);
   bool test(Condition& c, Option& o, bool commitment, TickContext& ctx);
-  bool invoked(int k, TickContext& ctx) { return test(options_[k].invoke, options_[k], false, ctx); }
-  bool committed(int k, TickContext& ctx) { return test(options_[k].commit, options_[k], true, ctx); }
+  bool invoked(int k, TickContext& ctx) {
+    return test(options_[k].invoke, options_[k], false, ctx);
+  }
+  bool committed(int k, TickContext& ctx) {
+    return test(options_[k].commit, options_[k], true, ctx);
+  }
   double utility(int k, TickContext& ctx);
 
   Selection select(TickContext& ctx);

@@ -19,7 +19,8 @@ std::string_view toString(Policy p) {
 }
 
 const std::vector<std::string>& policyNames() {
-  static const std::vector<std::string> names = {"priority", "finish_plan", "random", "sequence", "utility"};
+  static const std::vector<std::string> names = {"priority", "finish_plan", "random", "sequence",
+                                                 "utility"};
   return names;
 }
 
@@ -41,7 +42,8 @@ void ArbitratorCompiler::error(const SourceLocation& where, std::string message,
   ok_ = false;
 }
 
-void ArbitratorCompiler::checkAttributes(const NodeDef& def, const std::vector<std::string>& allowed,
+void ArbitratorCompiler::checkAttributes(const NodeDef& def,
+                                         const std::vector<std::string>& allowed,
                                          const std::string& what) {
   for (const auto& a : def.attributes) {
     if (std::find(allowed.begin(), allowed.end(), a.name) != allowed.end()) continue;
@@ -59,11 +61,13 @@ int ArbitratorCompiler::addChild(ArbitratorSpec& spec, const NodeSpec* child) {
   return static_cast<int>(spec.children.size()) - 1;
 }
 
-const NodeSpec* ArbitratorCompiler::compile(const NodeDef& def, const NodeDef& callSite, const std::string& id,
-                                            const std::string& path, bool isInline) {
+const NodeSpec* ArbitratorCompiler::compile(const NodeDef& def, const NodeDef& callSite,
+                                            const std::string& id, const std::string& path,
+                                            bool isInline) {
   std::vector<std::string> allowed = {isInline ? "name" : "ID", "policy", "margin"};
   if (isInline) {
-    for (const char* h : {"_failureIf", "_successIf", "_skipIf", "_while", "_onSuccess", "_onFailure", "_onHalted", "_post"})
+    for (const char* h : {"_failureIf", "_successIf", "_skipIf", "_while", "_onSuccess",
+                          "_onFailure", "_onHalted", "_post"})
       allowed.emplace_back(h);
   }
   const std::string what = "<Arbitrator" + (isInline ? std::string() : " ID=\"" + id + "\"") + ">";
@@ -74,7 +78,8 @@ const NodeSpec* ArbitratorCompiler::compile(const NodeDef& def, const NodeDef& c
 
   const AttributeDef* policy = def.attribute("policy");
   if (!policy) {
-    error(def.where, what + " needs a policy attribute", "one of priority, finish_plan, random, sequence, utility");
+    error(def.where, what + " needs a policy attribute",
+          "one of priority, finish_plan, random, sequence, utility");
   } else {
     const auto& names = policyNames();
     auto it = std::find(names.begin(), names.end(), policy->value);
@@ -108,7 +113,8 @@ const NodeSpec* ArbitratorCompiler::compile(const NodeDef& def, const NodeDef& c
           hint.empty() ? "wrap the behaviour in <Option name=\"...\" invoke=\"...\">" : hint);
   }
   if (count == 0) {
-    error(def.where, what + " has no options", "add <Option name=\"...\" invoke=\"...\"> children, each with one behaviour");
+    error(def.where, what + " has no options",
+          "add <Option name=\"...\" invoke=\"...\"> children, each with one behaviour");
     return nullptr;
   }
   spec->options.reserve(count);  // the builder keeps pointers into the options (script slots)
@@ -120,12 +126,13 @@ const NodeSpec* ArbitratorCompiler::compile(const NodeDef& def, const NodeDef& c
 
 namespace {
 
-const NodeSpec* compileArbitratorDefinition(const NodeDef& def, const NodeDef& callSite, const std::string& path,
-                                            BuildContext& ctx) {
+const NodeSpec* compileArbitratorDefinition(const NodeDef& def, const NodeDef& callSite,
+                                            const std::string& path, BuildContext& ctx) {
   return ArbitratorCompiler(ctx).compile(def, callSite, def.attributeOr("ID"), path, false);
 }
 
-[[maybe_unused]] const bool registered = (registerDefinitionCompiler("Arbitrator", compileArbitratorDefinition), true);
+[[maybe_unused]] const bool registered =
+    (registerDefinitionCompiler("Arbitrator", compileArbitratorDefinition), true);
 
 }  // namespace
 

@@ -20,13 +20,17 @@ class ArbitratorCompiler {
                           const std::string& path, bool isInline);
 
  private:
-  void compileOption(const NodeDef& def, ArbitratorSpec& spec, std::map<std::string, SourceLocation>& names);
-  const NodeSpec* compileBody(const NodeDef& body, const std::string& optionName, const std::string& path);
+  void compileOption(const NodeDef& def, ArbitratorSpec& spec,
+                     std::map<std::string, SourceLocation>& names);
+  const NodeSpec* compileBody(const NodeDef& body, const std::string& optionName,
+                              const std::string& path);
   void conditionText(const AttributeDef& a, const std::string& option, ConditionSpec& out);
-  void conditionElement(const NodeDef& e, ArbitratorSpec& spec, const std::string& path, ConditionSpec& out);
+  void conditionElement(const NodeDef& e, ArbitratorSpec& spec, const std::string& path,
+                        ConditionSpec& out);
   void utilityText(const AttributeDef& a, const std::string& option, UtilitySpec& out);
   int addChild(ArbitratorSpec& spec, const NodeSpec* child);
-  void checkAttributes(const NodeDef& def, const std::vector<std::string>& allowed, const std::string& what);
+  void checkAttributes(const NodeDef& def, const std::vector<std::string>& allowed,
+                       const std::string& what);
   void error(const SourceLocation& where, std::string message, std::string hint = {});
 
   BuildContext& ctx_;

@@ -23,8 +23,8 @@ std::optional<Policy> onlyUnder(std::string_view attribute) {
 // The name an option takes from its body when it has no name of its own.
 std::string bodyName(const NodeDef& body) {
   if (const AttributeDef* n = body.attribute("name")) return n->value;
-  if (body.tag == "SubTree" || body.tag == "Action" || body.tag == "Condition" || body.tag == "Control" ||
-      body.tag == "Decorator")
+  if (body.tag == "SubTree" || body.tag == "Action" || body.tag == "Condition" ||
+      body.tag == "Control" || body.tag == "Decorator")
     return body.attributeOr("ID", body.tag);
   return body.tag;
 }
@@ -37,10 +37,12 @@ std::optional<std::string> entryKey(const std::string& v) {
 
 }  // namespace
 
-void ArbitratorCompiler::conditionText(const AttributeDef& a, const std::string& option, ConditionSpec& out) {
+void ArbitratorCompiler::conditionText(const AttributeDef& a, const std::string& option,
+                                       ConditionSpec& out) {
   const std::string& v = a.value;
   if (v.find_first_not_of(" \t\n") == std::string::npos) {
-    error(a.where, a.name + " of option '" + option + "' is empty", "write a condition, true, false or {key}");
+    error(a.where, a.name + " of option '" + option + "' is empty",
+          "write a condition, true, false or {key}");
   } else if (v == "true" || v == "false") {
     out.kind = ConditionKind::Constant;
     out.constant = v == "true";
@@ -54,7 +56,8 @@ void ArbitratorCompiler::conditionText(const AttributeDef& a, const std::string&
   }
 }
 
-void ArbitratorCompiler::utilityText(const AttributeDef& a, const std::string& option, UtilitySpec& out) {
+void ArbitratorCompiler::utilityText(const AttributeDef& a, const std::string& option,
+                                     UtilitySpec& out) {
   if (auto n = parseNumber(a.value)) {
     out.kind = UtilitySpec::Kind::Constant;
     out.constant = *n;
@@ -63,24 +66,30 @@ void ArbitratorCompiler::utilityText(const AttributeDef& a, const std::string& o
     out.slot = ctx_.key(*key, ValueType::Double, a.where);
     if (out.slot == kNoSlot) ok_ = false;
   } else if (a.value.find_first_not_of(" \t\n") == std::string::npos) {
-    error(a.where, "utility of option '" + option + "' is empty", "write a number, {key} or an expression");
+    error(a.where, "utility of option '" + option + "' is empty",
+          "write a number, {key} or an expression");
   } else {
     out.kind = UtilitySpec::Kind::Script;
     ctx_.expression(a.value, a.where, ExpressionUse::Value, &out.script);
   }
 }
 
-void ArbitratorCompiler::conditionElement(const NodeDef& e, ArbitratorSpec& spec, const std::string& path,
-                                          ConditionSpec& out) {
-  for (const auto& a : e.attributes) error(a.where, "<" + e.tag + "> takes no attributes, found '" + a.name + "'");
+void ArbitratorCompiler::conditionElement(const NodeDef& e, ArbitratorSpec& spec,
+                                          const std::string& path, ConditionSpec& out) {
+  for (const auto& a : e.attributes)
+    error(a.where, "<" + e.tag + "> takes no attributes, found '" + a.name + "'");
   if (e.children.size() != 1) {
-    error(e.where, "<" + e.tag + "> must hold exactly one behaviour, found " + std::to_string(e.children.size()),
+    error(e.where,
+          "<" + e.tag + "> must hold exactly one behaviour, found " +
+              std::to_string(e.children.size()),
           e.tag == "Update" ? "" : "its SUCCESS means true");
     return;
   }
   out.kind = ConditionKind::Node;
-  if (const NodeSpec* node = ctx_.compileNode(e.children.front(), path)) out.node = addChild(spec, node);
-  else ok_ = false;
+  if (const NodeSpec* node = ctx_.compileNode(e.children.front(), path))
+    out.node = addChild(spec, node);
+  else
+    ok_ = false;
 }
 
 const NodeSpec* ArbitratorCompiler::compileBody(const NodeDef& body, const std::string& optionName,
@@ -105,7 +114,9 @@ void ArbitratorCompiler::compileOption(const NodeDef& def, ArbitratorSpec& spec,
     if (std::find(allowed.begin(), allowed.end(), a.name) == allowed.end()) {
       std::string hint = didYouMean(a.name, allowed);
       error(a.where, "unknown attribute '" + a.name + "' on <Option>",
-            hint.empty() ? "expected one of: name invoke commit weight interruptible skippable utility" : hint);
+            hint.empty()
+                ? "expected one of: name invoke commit weight interruptible skippable utility"
+                : hint);
     } else if (auto only = onlyUnder(a.name); only && *only != spec.policy) {
       error(a.where, a.name + " is only used by policy=\"" + std::string(toString(*only)) + "\"",
             "this arbitrator's policy is '" + policy + "'");
@@ -117,8 +128,10 @@ void ArbitratorCompiler::compileOption(const NodeDef& def, ArbitratorSpec& spec,
   const NodeDef* updateElement = nullptr;
   std::vector<const NodeDef*> bodies;
   for (const auto& c : def.children) {
-    const NodeDef** slot = c.tag == "Invoke" ? &invokeElement : c.tag == "Commit" ? &commitElement
-                         : c.tag == "Update" ? &updateElement : nullptr;
+    const NodeDef** slot = c.tag == "Invoke"   ? &invokeElement
+                           : c.tag == "Commit" ? &commitElement
+                           : c.tag == "Update" ? &updateElement
+                                               : nullptr;
     if (!slot) {
       bodies.push_back(&c);
     } else if (*slot) {
@@ -132,18 +145,22 @@ void ArbitratorCompiler::compileOption(const NodeDef& def, ArbitratorSpec& spec,
   if (name.empty() && !bodies.empty()) name = bodyName(*bodies.front());
   if (name.empty()) name = "Option";
   if (auto [it, inserted] = names.emplace(name, def.where); !inserted) {
-    error(def.where, "duplicate option name '" + name + "'", "first at " + it->second.str() + "; give each option its own name");
+    error(def.where, "duplicate option name '" + name + "'",
+          "first at " + it->second.str() + "; give each option its own name");
     return;
   }
   if (bodies.empty()) {
     error(def.where, "option '" + name + "' has no body",
-          "add one behaviour element: a skill, <SubTree ID=\"...\"/>, a <StateMachine> or an <Arbitrator>");
+          "add one behaviour element: a skill, <SubTree ID=\"...\"/>, a <StateMachine> or an "
+          "<Arbitrator>");
     return;
   }
   if (bodies.size() > 1) {
     error(bodies[1]->where,
-          "option '" + name + "' has " + std::to_string(bodies.size()) + " bodies; an option runs exactly one behaviour",
-          "the first is at " + bodies[0]->where.str() + "; wrap them in a <Sequence> or another node");
+          "option '" + name + "' has " + std::to_string(bodies.size()) +
+              " bodies; an option runs exactly one behaviour",
+          "the first is at " + bodies[0]->where.str() +
+              "; wrap them in a <Sequence> or another node");
     return;
   }
 
@@ -155,13 +172,19 @@ void ArbitratorCompiler::compileOption(const NodeDef& def, ArbitratorSpec& spec,
   const AttributeDef* invoke = def.attribute("invoke");
   const AttributeDef* commit = def.attribute("commit");
   if (invoke && invokeElement)
-    error(invokeElement->where, "option '" + name + "' has both invoke=\"...\" and <Invoke>", "keep one of them");
+    error(invokeElement->where, "option '" + name + "' has both invoke=\"...\" and <Invoke>",
+          "keep one of them");
   if (commit && commitElement)
-    error(commitElement->where, "option '" + name + "' has both commit=\"...\" and <Commit>", "keep one of them");
-  if (invoke) conditionText(*invoke, name, o.invoke);
-  else if (invokeElement) conditionElement(*invokeElement, spec, path + "/invoke", o.invoke);
-  if (commit) conditionText(*commit, name, o.commit);
-  else if (commitElement) conditionElement(*commitElement, spec, path + "/commit", o.commit);
+    error(commitElement->where, "option '" + name + "' has both commit=\"...\" and <Commit>",
+          "keep one of them");
+  if (invoke)
+    conditionText(*invoke, name, o.invoke);
+  else if (invokeElement)
+    conditionElement(*invokeElement, spec, path + "/invoke", o.invoke);
+  if (commit)
+    conditionText(*commit, name, o.commit);
+  else if (commitElement)
+    conditionElement(*commitElement, spec, path + "/commit", o.commit);
   if (updateElement) {
     ConditionSpec update;
     conditionElement(*updateElement, spec, path + "/update", update);
@@ -174,10 +197,12 @@ void ArbitratorCompiler::compileOption(const NodeDef& def, ArbitratorSpec& spec,
     o.bodyIsArbitrator = dynamic_cast<const ArbitratorSpec*>(body) != nullptr;
   }
   if (!invoke && !invokeElement) {
-    if (o.bodyIsArbitrator) o.invoke.kind = ConditionKind::BodyGeneric;
+    if (o.bodyIsArbitrator)
+      o.invoke.kind = ConditionKind::BodyGeneric;
     else if (body)
       error(def.where, "option '" + name + "' needs an invocation condition",
-            "write invoke=\"...\" (a condition, true, or {key}) or an <Invoke> child; only an option whose body is "
+            "write invoke=\"...\" (a condition, true, or {key}) or an <Invoke> child; only an "
+            "option whose body is "
             "an arbitrator may omit it");
   }
   if (!commit && !commitElement)
@@ -185,19 +210,26 @@ void ArbitratorCompiler::compileOption(const NodeDef& def, ArbitratorSpec& spec,
 
   if (const AttributeDef* w = def.attribute("weight"); w && spec.policy == Policy::Random) {
     auto v = parseNumber(w->value);
-    if (!v || *v <= 0) error(w->where, "weight must be a number > 0, found '" + w->value + "'");
-    else o.weight = *v;
+    if (!v || *v <= 0)
+      error(w->where, "weight must be a number > 0, found '" + w->value + "'");
+    else
+      o.weight = *v;
   }
-  for (auto [attr, target] : {std::pair{"interruptible", &o.interruptible}, std::pair{"skippable", &o.skippable}}) {
+  for (auto [attr, target] :
+       {std::pair{"interruptible", &o.interruptible}, std::pair{"skippable", &o.skippable}}) {
     const AttributeDef* a = def.attribute(attr);
     if (!a || spec.policy != Policy::Sequence) continue;
-    if (a->value == "true" || a->value == "false") *target = a->value == "true";
-    else error(a->where, std::string(attr) + " must be true or false, found '" + a->value + "'");
+    if (a->value == "true" || a->value == "false")
+      *target = a->value == "true";
+    else
+      error(a->where, std::string(attr) + " must be true or false, found '" + a->value + "'");
   }
   if (spec.policy == Policy::Utility) {
-    if (const AttributeDef* u = def.attribute("utility")) utilityText(*u, name, o.utility);
-    else error(def.where, "option '" + name + "' needs a utility under policy=\"utility\"",
-               "write utility=\"...\" (a number, {key} or an expression)");
+    if (const AttributeDef* u = def.attribute("utility"))
+      utilityText(*u, name, o.utility);
+    else
+      error(def.where, "option '" + name + "' needs a utility under policy=\"utility\"",
+            "write utility=\"...\" (a number, {key} or an expression)");
   }
 }
 

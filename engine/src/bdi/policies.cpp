@@ -25,7 +25,9 @@ Arbitrator::Selection Arbitrator::selectPriority(TickContext& ctx) {
     if (k == current_) {
       if (committed(k, ctx) || invoked(k, ctx)) return {k, Cause::Kept};
     } else if (invoked(k, ctx)) {
-      return {k, current_ < 0 ? Cause::Invoked : k < current_ ? Cause::HigherPriority : Cause::CommitEnded};
+      return {k, current_ < 0   ? Cause::Invoked
+                 : k < current_ ? Cause::HigherPriority
+                                : Cause::CommitEnded};
     }
   }
   return {-1, Cause::NoneApplicable};
@@ -55,7 +57,10 @@ Arbitrator::Selection Arbitrator::selectRandom(TickContext& ctx) {
   int chosen = applicable_[static_cast<std::size_t>(count - 1)];
   if (!ctx.rng) {
     // Reproducibility needs the run's seeded source; without one, be deterministic and say so.
-    if (!reportedNoRng_) reportError(ctx, &info(), "random arbitrator ticked without a random source; using the first applicable option");
+    if (!reportedNoRng_)
+      reportError(
+          ctx, &info(),
+          "random arbitrator ticked without a random source; using the first applicable option");
     reportedNoRng_ = true;
     chosen = applicable_[0];
   } else {
@@ -92,7 +97,8 @@ Arbitrator::Selection Arbitrator::selectUtility(TickContext& ctx) {
   if (best < 0) return {-1, Cause::NoneApplicable};
   Selection s;
   if (currentApplicable) {
-    if (best == current_ || !(bestUtility > currentUtility + spec_->margin)) return {current_, Cause::Kept};
+    if (best == current_ || !(bestUtility > currentUtility + spec_->margin))
+      return {current_, Cause::Kept};
     s = {best, Cause::BetterUtility};
   } else {
     s = {best, lostOrFirst()};

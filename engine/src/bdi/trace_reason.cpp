@@ -17,7 +17,9 @@ void appendNumber(std::string& out, double v) {
 }  // namespace
 
 void Arbitrator::traceChange(const Selection& s, int from, TickContext& ctx) {
-  const auto name = [&](int k) -> const std::string& { return options_[static_cast<std::size_t>(k)].spec->name; };
+  const auto name = [&](int k) -> const std::string& {
+    return options_[static_cast<std::size_t>(k)].spec->name;
+  };
   std::string& r = reason_;
   r.clear();
   const bool sequence = spec_->policy == Policy::Sequence;
@@ -43,7 +45,10 @@ void Arbitrator::traceChange(const Selection& s, int from, TickContext& ctx) {
       if (spec_->policy == Policy::Utility) r.append(" (highest utility)");
       break;
     case Cause::HigherPriority:
-      r.append(name(s.option)).append(": invoke became true (higher priority than ").append(name(from)).append(")");
+      r.append(name(s.option))
+          .append(": invoke became true (higher priority than ")
+          .append(name(from))
+          .append(")");
       break;
     case Cause::Drawn:
       r.append(name(s.option)).append(": drawn among ");
@@ -58,8 +63,12 @@ void Arbitrator::traceChange(const Selection& s, int from, TickContext& ctx) {
       r.append(" by more than the margin ");
       appendNumber(r, spec_->margin);
       break;
-    case Cause::NextStage: r.append("next stage ").append(name(s.option)).append(": invoke is true"); break;
-    case Cause::Interrupted: r.append("next stage ").append(name(s.option)).append(": invoke became true"); break;
+    case Cause::NextStage:
+      r.append("next stage ").append(name(s.option)).append(": invoke is true");
+      break;
+    case Cause::Interrupted:
+      r.append("next stage ").append(name(s.option)).append(": invoke became true");
+      break;
     case Cause::SequenceDone: r.append("no further stage: sequence complete"); break;
     case Cause::SequenceBroken:
       r.append("next stage ").append(name(s.blocker)).append(": invoke is false: sequence ends");

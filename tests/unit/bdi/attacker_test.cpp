@@ -22,7 +22,8 @@ std::string readFile(const std::string& path) {
 }
 
 void addStandIns(Fixture& f) {
-  for (const char* a : {"DribbleAlongTouchline", "TurnToMiddle", "Kick", "ApproachBall", "Patrol"}) f.addTestAction(a);
+  for (const char* a : {"DribbleAlongTouchline", "TurnToMiddle", "Kick", "ApproachBall", "Patrol"})
+    f.addTestAction(a);
   for (const char* c : {"HasBall", "BallSeen", "GoodPassingPosition"}) f.addTestCondition(c);
 }
 
@@ -37,7 +38,7 @@ void playTheRun(Fixture& f) {
   f.tick();  // patrolling
   set(f, "BallSeen", true);
   f.tick();
-  f.tick();  // approaching
+  f.tick();                 // approaching
   set(f, "HasBall", true);  // ball reached
   f.tick();
   f.tick();
@@ -48,7 +49,7 @@ void playTheRun(Fixture& f) {
   f.tick();  // turning
   f.tick();
   set(f, "GoodPassingPosition", true);
-  f.tick();  // TurnToMiddle is interruptible: Kick
+  f.tick();                             // TurnToMiddle is interruptible: Kick
   returns(f, "Kick", Status::Success);  // kicked
   set(f, "BallSeen", false);
   f.tick();
@@ -57,7 +58,8 @@ void playTheRun(Fixture& f) {
 
 }  // namespace
 
-TEST_CASE("attacker example: the shipped strategy reproduces the paper's sequence of intentions", "[bdi][example]") {
+TEST_CASE("attacker example: the shipped strategy reproduces the paper's sequence of intentions",
+          "[bdi][example]") {
   Fixture f;
   addStandIns(f);
   REQUIRE(f.load(readFile(LIBERO_SOURCE_DIR "/trees/attacker_strategy.xml")));
@@ -65,18 +67,24 @@ TEST_CASE("attacker example: the shipped strategy reproduces the paper's sequenc
   RecordingTrace trace;
   f.ctx.trace = &trace;
   playTheRun(f);
-  CHECK(trace.intentions() == "Patrol ApproachBall WingAttack DribbleAlongTouchline TurnToMiddle Kick Patrol");
+  CHECK(trace.intentions() ==
+        "Patrol ApproachBall WingAttack DribbleAlongTouchline TurnToMiddle Kick Patrol");
   CHECK(trace.str() ==
         "AttackerStrategy: - -> Patrol, AttackerStrategy: Patrol -> ApproachBall, "
         "AttackerStrategy: ApproachBall -> WingAttack, WingAttack: - -> DribbleAlongTouchline, "
         "WingAttack: DribbleAlongTouchline -> TurnToMiddle, WingAttack: TurnToMiddle -> Kick, "
         "AttackerStrategy: WingAttack -> Patrol, WingAttack: Kick -> -");
   REQUIRE(trace.changes.size() == 8);
-  CHECK(trace.changes[1].reason == "ApproachBall: invoke became true (higher priority than Patrol)");
-  CHECK(trace.changes[2].reason == "WingAttack: invoke became true (higher priority than ApproachBall)");
-  CHECK(trace.changes[4].reason == "DribbleAlongTouchline: commit became false; next stage TurnToMiddle: invoke is true");
-  CHECK(trace.changes[5].reason == "TurnToMiddle is interruptible; next stage Kick: invoke became true");
-  CHECK(trace.changes[6].reason == "WingAttack: commit became false; Patrol: invoke is true (highest priority)");
+  CHECK(trace.changes[1].reason ==
+        "ApproachBall: invoke became true (higher priority than Patrol)");
+  CHECK(trace.changes[2].reason ==
+        "WingAttack: invoke became true (higher priority than ApproachBall)");
+  CHECK(trace.changes[4].reason ==
+        "DribbleAlongTouchline: commit became false; next stage TurnToMiddle: invoke is true");
+  CHECK(trace.changes[5].reason ==
+        "TurnToMiddle is interruptible; next stage Kick: invoke became true");
+  CHECK(trace.changes[6].reason ==
+        "WingAttack: commit became false; Patrol: invoke is true (highest priority)");
   // Every change of intention halted the old body before the new one started.
   CHECK(f.journal.count("halt:Patrol") == 1);
   CHECK(f.journal.count("halt:ApproachBall") == 1);
@@ -93,7 +101,8 @@ TEST_CASE("attacker example: the Lua form gives the same run", "[bdi][example][l
   Fixture f;
   addStandIns(f);
   // The conditions as Lua expressions over world entries the test writes.
-  for (const char* key : {"has_ball", "ball_seen", "good_passing_position"}) f.schema.declare(key, ValueType::Bool, Scope::World);
+  for (const char* key : {"has_ball", "ball_seen", "good_passing_position"})
+    f.schema.declare(key, ValueType::Bool, Scope::World);
   REQUIRE(f.load(doc(R"(
   <Arbitrator ID="AttackerStrategy" policy="priority">
     <Option name="WingAttack" invoke="has_ball">
@@ -127,5 +136,6 @@ TEST_CASE("attacker example: the Lua form gives the same run", "[bdi][example][l
   put("ball_seen", false);
   f.tick();
   f.tick();
-  CHECK(trace.intentions() == "Patrol ApproachBall WingAttack DribbleAlongTouchline TurnToMiddle Kick Patrol");
+  CHECK(trace.intentions() ==
+        "Patrol ApproachBall WingAttack DribbleAlongTouchline TurnToMiddle Kick Patrol");
 }

@@ -24,8 +24,8 @@ class RecordingTrace final : public TraceSink {
   std::string str() const {
     std::string s;
     for (const auto& c : changes)
-      s += (s.empty() ? "" : ", ") + c.arbitrator + ": " + (c.from.empty() ? "-" : c.from) + " -> " +
-           (c.to.empty() ? "-" : c.to);
+      s += (s.empty() ? "" : ", ") + c.arbitrator + ": " + (c.from.empty() ? "-" : c.from) +
+           " -> " + (c.to.empty() ? "-" : c.to);
     return s;
   }
   // The intentions in order of adoption, of every arbitrator: "Patrol ApproachBall ..."
@@ -56,7 +56,8 @@ inline std::string doc(const std::string& definitions) {
 // compiler lands in this branch; [lua] tests return early, with a warning, when it does not).
 inline bool scriptsAvailable() {
   Fixture f;
-  return f.load(doc(R"(<Arbitrator ID="M" policy="priority"><Option invoke="1 == 1"><Act/></Option></Arbitrator>)"));
+  return f.load(doc(
+      R"(<Arbitrator ID="M" policy="priority"><Option invoke="1 == 1"><Act/></Option></Arbitrator>)"));
 }
 
 }  // namespace libero::test

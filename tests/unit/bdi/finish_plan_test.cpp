@@ -14,7 +14,8 @@ const char* kPenalty = R"(<Arbitrator ID="Penalty" policy="finish_plan">
 </Arbitrator>)";
 }
 
-TEST_CASE("finish_plan: a committed intention is not interrupted by a higher option", "[bdi][finish_plan]") {
+TEST_CASE("finish_plan: a committed intention is not interrupted by a higher option",
+          "[bdi][finish_plan]") {
   Fixture f;
   RecordingTrace trace;
   REQUIRE(f.load(doc(kPenalty)));
@@ -33,7 +34,8 @@ TEST_CASE("finish_plan: a committed intention is not interrupted by a higher opt
   f.tick();
   CHECK(f.root().detail() == "Left");
   CHECK(trace.str() == "Penalty: - -> Right, Penalty: Right -> Left");
-  CHECK(trace.lastReason() == "Right: commit became false; Left: invoke is true (highest priority)");
+  CHECK(trace.lastReason() ==
+        "Right: commit became false; Left: invoke is true (highest priority)");
 }
 
 TEST_CASE("finish_plan: while committed, no invocation is evaluated", "[bdi][finish_plan]") {
@@ -47,7 +49,8 @@ TEST_CASE("finish_plan: while committed, no invocation is evaluated", "[bdi][fin
   CHECK(f.journal.str() == "run:KickRight");
 }
 
-TEST_CASE("finish_plan: the arbitrator's invocation and commitment are those of priority", "[bdi][finish_plan][generic]") {
+TEST_CASE("finish_plan: the arbitrator's invocation and commitment are those of priority",
+          "[bdi][finish_plan][generic]") {
   Fixture f;
   REQUIRE(f.load(doc(R"(<Arbitrator ID="M" policy="finish_plan">
     <Option name="A"><Invoke><Check name="CA"/></Invoke><Act name="BodyA"/></Option></Arbitrator>)")));

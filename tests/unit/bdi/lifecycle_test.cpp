@@ -33,12 +33,14 @@ struct Two {
 void adoptAll(Behavior& fresh, Behavior& old) {
   REQUIRE(fresh.adoptState(old));
   REQUIRE(fresh.children().size() == old.children().size());
-  for (std::size_t i = 0; i < fresh.children().size(); ++i) adoptAll(*fresh.children()[i], *old.children()[i]);
+  for (std::size_t i = 0; i < fresh.children().size(); ++i)
+    adoptAll(*fresh.children()[i], *old.children()[i]);
 }
 
 }  // namespace
 
-TEST_CASE("gain control: the body's first tick after it becomes the intention starts it afresh", "[bdi][control]") {
+TEST_CASE("gain control: the body's first tick after it becomes the intention starts it afresh",
+          "[bdi][control]") {
   Two t;
   t.f.tick();  // B
   set(t.f, "CA", true);
@@ -47,10 +49,13 @@ TEST_CASE("gain control: the body's first tick after it becomes the intention st
   returns(t.f, "BodyA", Status::Success);
   t.f.tick();  // A ends
   t.f.tick();  // B again: started anew, not resumed
-  CHECK(t.f.journal.str() == "check:CA start:BodyB check:CA halt:BodyB start:BodyA run:BodyA check:CA start:BodyB");
+  CHECK(t.f.journal.str() ==
+        "check:CA start:BodyB check:CA halt:BodyB start:BodyA run:BodyA check:CA start:BodyB");
 }
 
-TEST_CASE("loose control: the old body is halted before the new body's first tick, in the same tick", "[bdi][control]") {
+TEST_CASE(
+    "loose control: the old body is halted before the new body's first tick, in the same tick",
+    "[bdi][control]") {
   Two t;
   t.f.tick();
   set(t.f, "CA", true);
@@ -59,7 +64,8 @@ TEST_CASE("loose control: the old body is halted before the new body's first tic
   CHECK(t.f.journal.str() == "check:CA halt:BodyB start:BodyA");
 }
 
-TEST_CASE("halt: halting the arbitrator halts the intention's body and clears the intention", "[bdi][control]") {
+TEST_CASE("halt: halting the arbitrator halts the intention's body and clears the intention",
+          "[bdi][control]") {
   Two t;
   t.f.tick();
   t.f.root().halt(t.f.ctx);
@@ -72,7 +78,8 @@ TEST_CASE("halt: halting the arbitrator halts the intention's body and clears th
   CHECK(t.f.journal.count("start:BodyB") == 2);  // a fresh start
 }
 
-TEST_CASE("status: RUNNING while an intention is active, whatever its body returns", "[bdi][status]") {
+TEST_CASE("status: RUNNING while an intention is active, whatever its body returns",
+          "[bdi][status]") {
   Two t;
   returns(t.f, "BodyB", Status::Failure);
   CHECK(t.f.tick() == Status::Running);
@@ -80,7 +87,8 @@ TEST_CASE("status: RUNNING while an intention is active, whatever its body retur
   CHECK(t.f.tick() == Status::Running);
 }
 
-TEST_CASE("status: a body that finishes while its option stays committed is restarted next tick", "[bdi][status]") {
+TEST_CASE("status: a body that finishes while its option stays committed is restarted next tick",
+          "[bdi][status]") {
   Fixture f;
   REQUIRE(f.load(doc(R"(<Arbitrator ID="M" policy="finish_plan">
     <Option name="A" invoke="true" commit="true"><Act name="BodyA"/></Option></Arbitrator>)")));
@@ -110,7 +118,8 @@ TEST_CASE("default commit: true iff the body's last tick returned RUNNING", "[bd
   CHECK(a.detail() == "B");
 }
 
-TEST_CASE("condition nodes: SUCCESS means true; a RUNNING condition is false and is halted", "[bdi][conditions]") {
+TEST_CASE("condition nodes: SUCCESS means true; a RUNNING condition is false and is halted",
+          "[bdi][conditions]") {
   Fixture f;
   REQUIRE(f.load(doc(R"(<Arbitrator ID="M" policy="priority">
     <Option name="A"><Invoke><Act name="Slow"/></Invoke><Act name="BodyA"/></Option>
@@ -156,7 +165,9 @@ TEST_CASE("update: <Update> behaviours run once every cycle, intention or not", 
   a.invocation(f.ctx);  // the parent's question runs the updates of this cycle first
   f.tick();
   f.tick();
-  CHECK(f.journal.str() == "start:TrackA start:TrackB check:CA start:BodyB start:TrackA start:TrackB check:CA run:BodyB");
+  CHECK(f.journal.str() ==
+        "start:TrackA start:TrackB check:CA start:BodyB start:TrackA start:TrackB check:CA "
+        "run:BodyB");
 }
 
 TEST_CASE("detail: the current intention's name", "[bdi][trace]") {

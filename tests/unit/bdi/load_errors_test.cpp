@@ -23,7 +23,10 @@ TEST_CASE("load error: an option without an invocation condition", "[bdi][load]"
   auto e = errors(R"(<Arbitrator ID="M" policy="priority">
 <Option name="A"><Act/></Option>
 </Arbitrator>)");
-  CHECK_THAT(e, Contains("test.xml:3:1: error: option 'A' needs an invocation condition (write invoke=\"...\""));
+  CHECK_THAT(
+      e,
+      Contains(
+          "test.xml:3:1: error: option 'A' needs an invocation condition (write invoke=\"...\""));
   CHECK_THAT(e, Contains("only an option whose body is an arbitrator may omit it"));
 }
 
@@ -48,15 +51,19 @@ TEST_CASE("load error: an unknown policy, with a suggestion", "[bdi][load]") {
   auto e = errors(R"(<Arbitrator ID="M" policy="priorty">
 <Option invoke="true"><Act/></Option>
 </Arbitrator>)");
-  CHECK_THAT(e, Contains("test.xml:2:20: error: unknown policy 'priorty' (did you mean 'priority'?)"));
+  CHECK_THAT(e,
+             Contains("test.xml:2:20: error: unknown policy 'priorty' (did you mean 'priority'?)"));
 }
 
 TEST_CASE("load error: a missing policy", "[bdi][load]") {
   auto e = errors(R"(<Arbitrator ID="M">
 <Option invoke="true"><Act/></Option>
 </Arbitrator>)");
-  CHECK_THAT(e, Contains("test.xml:2:1: error: <Arbitrator ID=\"M\"> needs a policy attribute (one of priority, "
-                         "finish_plan, random, sequence, utility)"));
+  CHECK_THAT(
+      e,
+      Contains(
+          "test.xml:2:1: error: <Arbitrator ID=\"M\"> needs a policy attribute (one of priority, "
+          "finish_plan, random, sequence, utility)"));
 }
 
 TEST_CASE("load error: an option without a body, and one with two", "[bdi][load]") {
@@ -64,16 +71,21 @@ TEST_CASE("load error: an option without a body, and one with two", "[bdi][load]
 <Option name="Empty" invoke="true"></Option>
 <Option name="Two" invoke="true"><Act name="X"/> <Act name="Y"/></Option>
 </Arbitrator>)");
-  CHECK_THAT(e, Contains("test.xml:3:1: error: option 'Empty' has no body (add one behaviour element"));
-  CHECK_THAT(e, Contains("test.xml:4:50: error: option 'Two' has 2 bodies; an option runs exactly one behaviour "
-                         "(the first is at test.xml:4:34;"));
+  CHECK_THAT(
+      e, Contains("test.xml:3:1: error: option 'Empty' has no body (add one behaviour element"));
+  CHECK_THAT(
+      e,
+      Contains(
+          "test.xml:4:50: error: option 'Two' has 2 bodies; an option runs exactly one behaviour "
+          "(the first is at test.xml:4:34;"));
 }
 
 TEST_CASE("load error: margin outside the utility policy, and a bad margin", "[bdi][load]") {
   auto e = errors(R"(<Arbitrator ID="M" policy="priority" margin="0.1">
 <Option invoke="true"><Act/></Option>
 </Arbitrator>)");
-  CHECK_THAT(e, Contains("test.xml:2:38: error: margin is only used by policy=\"utility\" (this arbitrator's policy is 'priority')"));
+  CHECK_THAT(e, Contains("test.xml:2:38: error: margin is only used by policy=\"utility\" (this "
+                         "arbitrator's policy is 'priority')"));
   e = errors(R"(<Arbitrator ID="N" policy="utility" margin="-1">
 <Option invoke="true" utility="1"><Act/></Option>
 </Arbitrator>)");
@@ -84,22 +96,28 @@ TEST_CASE("load error: an option without utility under the utility policy", "[bd
   auto e = errors(R"(<Arbitrator ID="M" policy="utility">
 <Option name="A" invoke="true"><Act/></Option>
 </Arbitrator>)");
-  CHECK_THAT(e, Contains("test.xml:3:1: error: option 'A' needs a utility under policy=\"utility\""));
+  CHECK_THAT(e,
+             Contains("test.xml:3:1: error: option 'A' needs a utility under policy=\"utility\""));
 }
 
 TEST_CASE("load error: unknown attributes, with suggestions", "[bdi][load]") {
   auto e = errors(R"(<Arbitrator ID="M" policy="priority" polcy="x">
 <Option name="A" invoek="true"><Act/></Option>
 </Arbitrator>)");
-  CHECK_THAT(e, Contains("test.xml:2:38: error: unknown attribute 'polcy' on <Arbitrator ID=\"M\"> (did you mean 'policy'?)"));
-  CHECK_THAT(e, Contains("test.xml:3:18: error: unknown attribute 'invoek' on <Option> (did you mean 'invoke'?)"));
+  CHECK_THAT(e, Contains("test.xml:2:38: error: unknown attribute 'polcy' on <Arbitrator ID=\"M\"> "
+                         "(did you mean 'policy'?)"));
+  CHECK_THAT(
+      e,
+      Contains(
+          "test.xml:3:18: error: unknown attribute 'invoek' on <Option> (did you mean 'invoke'?)"));
 }
 
 TEST_CASE("load error: an attribute of another policy", "[bdi][load]") {
   auto e = errors(R"(<Arbitrator ID="M" policy="priority">
 <Option name="A" invoke="true" weight="2" skippable="true"><Act/></Option>
 </Arbitrator>)");
-  CHECK_THAT(e, Contains("test.xml:3:32: error: weight is only used by policy=\"random\" (this arbitrator's policy is 'priority')"));
+  CHECK_THAT(e, Contains("test.xml:3:32: error: weight is only used by policy=\"random\" (this "
+                         "arbitrator's policy is 'priority')"));
   CHECK_THAT(e, Contains("test.xml:3:43: error: skippable is only used by policy=\"sequence\""));
 }
 
@@ -115,8 +133,11 @@ TEST_CASE("load error: a child that is not an option", "[bdi][load]") {
 <Optoin invoke="true"><Act/></Optoin>
 <Option invoke="true"><Act/></Option>
 </Arbitrator>)");
-  CHECK_THAT(e, Contains("test.xml:3:1: error: <Arbitrator ID=\"M\"> holds <Option> elements only, found <Optoin> "
-                         "(did you mean 'Option'?)"));
+  CHECK_THAT(
+      e,
+      Contains(
+          "test.xml:3:1: error: <Arbitrator ID=\"M\"> holds <Option> elements only, found <Optoin> "
+          "(did you mean 'Option'?)"));
 }
 
 TEST_CASE("load error: invoke written twice, duplicate option names", "[bdi][load]") {
@@ -124,7 +145,8 @@ TEST_CASE("load error: invoke written twice, duplicate option names", "[bdi][loa
 <Option name="A" invoke="true"><Invoke><Check/></Invoke><Act/></Option>
 <Option name="A" invoke="true"><Act/></Option>
 </Arbitrator>)");
-  CHECK_THAT(e, Contains("test.xml:3:32: error: option 'A' has both invoke=\"...\" and <Invoke> (keep one of them)"));
+  CHECK_THAT(e, Contains("test.xml:3:32: error: option 'A' has both invoke=\"...\" and <Invoke> "
+                         "(keep one of them)"));
   CHECK_THAT(e, Contains("test.xml:4:1: error: duplicate option name 'A' (first at test.xml:3:1;"));
 }
 
@@ -132,18 +154,22 @@ TEST_CASE("load error: a condition element must hold exactly one behaviour", "[b
   auto e = errors(R"(<Arbitrator ID="M" policy="priority">
 <Option name="A"><Invoke><Check/><Check/></Invoke><Act/></Option>
 </Arbitrator>)");
-  CHECK_THAT(e, Contains("test.xml:3:18: error: <Invoke> must hold exactly one behaviour, found 2 (its SUCCESS means true)"));
+  CHECK_THAT(e, Contains("test.xml:3:18: error: <Invoke> must hold exactly one behaviour, found 2 "
+                         "(its SUCCESS means true)"));
 }
 
-TEST_CASE("load error: errors inside bodies and inline arbitrators are reported too", "[bdi][load]") {
+TEST_CASE("load error: errors inside bodies and inline arbitrators are reported too",
+          "[bdi][load]") {
   auto e = errors(R"(<Arbitrator ID="M" policy="priority">
 <Option name="A" invoke="true"><Arbitrator policy="sequense"><Option invoke="true"><Actt/></Option></Arbitrator></Option>
 </Arbitrator>)");
-  CHECK_THAT(e, Contains("test.xml:3:44: error: unknown policy 'sequense' (did you mean 'sequence'?)"));
+  CHECK_THAT(
+      e, Contains("test.xml:3:44: error: unknown policy 'sequense' (did you mean 'sequence'?)"));
   CHECK_THAT(e, Contains("test.xml:3:84: error: unknown node 'Actt' (did you mean 'Act'?)"));
 }
 
-TEST_CASE("load error: a script condition where scripts are not available names its place", "[bdi][load]") {
+TEST_CASE("load error: a script condition where scripts are not available names its place",
+          "[bdi][load]") {
   if (scriptsAvailable()) return;  // the Lua build compiles it; nothing to report then
   auto e = errors(R"(<Arbitrator ID="M" policy="priority">
 <Option name="A" invoke="ball_seen and not has_ball"><Act/></Option>

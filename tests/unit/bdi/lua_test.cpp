@@ -7,10 +7,10 @@
 using namespace libero;
 using namespace libero::test;
 
-#define REQUIRE_SCRIPTS()                                                   \
-  if (!scriptsAvailable()) {                                                \
-    WARN("scripts are not available in this build: [lua] test not run");   \
-    return;                                                                 \
+#define REQUIRE_SCRIPTS()                                                \
+  if (!scriptsAvailable()) {                                             \
+    WARN("scripts are not available in this build: [lua] test not run"); \
+    return;                                                              \
   }
 
 TEST_CASE("lua: invoke and commit expressions decide the intention", "[bdi][lua]") {

@@ -23,7 +23,8 @@ const char* kNested = R"(
 
 }  // namespace
 
-TEST_CASE("nesting: an arbitrator option without conditions uses the child's generic invocation", "[bdi][nesting]") {
+TEST_CASE("nesting: an arbitrator option without conditions uses the child's generic invocation",
+          "[bdi][nesting]") {
   Fixture f;
   RecordingTrace trace;
   REQUIRE(f.load(doc(kNested), "Main"));
@@ -41,7 +42,8 @@ TEST_CASE("nesting: an arbitrator option without conditions uses the child's gen
   CHECK(trace.str() == "Main: - -> Idle, Main: Idle -> Plan, Plan: - -> First");
 }
 
-TEST_CASE("nesting: ... and the child's generic commitment (eq. 11) until the sequence ends", "[bdi][nesting]") {
+TEST_CASE("nesting: ... and the child's generic commitment (eq. 11) until the sequence ends",
+          "[bdi][nesting]") {
   Fixture f;
   RecordingTrace trace;
   REQUIRE(f.load(doc(kNested), "Main"));
@@ -58,7 +60,8 @@ TEST_CASE("nesting: ... and the child's generic commitment (eq. 11) until the se
   f.tick();  // Second ended, no further stage: Plan's commitment is false, Main drops it
   CHECK(f.root().detail() == "Idle");
   CHECK(trace.str() ==
-        "Main: - -> Plan, Plan: - -> First, Plan: First -> Second, Main: Plan -> Idle, Plan: Second -> -");
+        "Main: - -> Plan, Plan: - -> First, Plan: First -> Second, Main: Plan -> Idle, Plan: "
+        "Second -> -");
   CHECK(f.journal.count("start:Wait") == 1);  // Main did not lose a cycle
 }
 
@@ -72,7 +75,8 @@ TEST_CASE("nesting: a finish_plan child is still interrupted by its parent", "[b
         <Option name="Left" invoke="true" commit="true"><Act name="KickLeft"/></Option>
       </Arbitrator>
     </Option>
-  </Arbitrator>)"), "Main"));
+  </Arbitrator>)"),
+                 "Main"));
   set(f, "Whistle", false);
   returns(f, "KickLeft", Status::Running);
   f.tick();
@@ -83,8 +87,10 @@ TEST_CASE("nesting: a finish_plan child is still interrupted by its parent", "[b
   CHECK(f.journal.count("halt:KickLeft") == 1);  // the child's body lost control with it
 }
 
-TEST_CASE("nesting: an inline arbitrator is named after its option; an explicit invoke overrides the generic one",
-          "[bdi][nesting]") {
+TEST_CASE(
+    "nesting: an inline arbitrator is named after its option; an explicit invoke overrides the "
+    "generic one",
+    "[bdi][nesting]") {
   Fixture f;
   RecordingTrace trace;
   REQUIRE(f.load(doc(R"(
@@ -93,7 +99,8 @@ TEST_CASE("nesting: an inline arbitrator is named after its option; an explicit 
       <Arbitrator policy="priority"><Option name="Run" invoke="true"><Act name="R"/></Option></Arbitrator>
     </Option>
     <Option name="Rest" invoke="true"><Act name="Z"/></Option>
-  </Arbitrator>)"), "Main"));
+  </Arbitrator>)"),
+                 "Main"));
   f.ctx.trace = &trace;
   set(f, "Go", false);
   returns(f, "R", Status::Running);
@@ -108,7 +115,9 @@ TEST_CASE("nesting: an inline arbitrator is named after its option; an explicit 
   CHECK(f.root().detail() == "Attack");
 }
 
-TEST_CASE("nesting: a parent's question and the child's tick evaluate each condition once per cycle", "[bdi][nesting]") {
+TEST_CASE(
+    "nesting: a parent's question and the child's tick evaluate each condition once per cycle",
+    "[bdi][nesting]") {
   Fixture f;
   REQUIRE(f.load(doc(kNested), "Main"));
   set(f, "I1", true);
@@ -119,13 +128,15 @@ TEST_CASE("nesting: a parent's question and the child's tick evaluate each condi
   CHECK(f.root().detail() == "Plan");
 }
 
-TEST_CASE("nesting: an arbitrator can be the root behaviour's subtree in a behaviour tree", "[bdi][nesting]") {
+TEST_CASE("nesting: an arbitrator can be the root behaviour's subtree in a behaviour tree",
+          "[bdi][nesting]") {
   Fixture f;
   REQUIRE(f.load(doc(R"(
   <BehaviorTree ID="Tree"><Sequence><Act name="Before"/><SubTree ID="Plan"/></Sequence></BehaviorTree>
   <Arbitrator ID="Plan" policy="sequence">
     <Option name="Only" invoke="true"><Act name="B"/></Option>
-  </Arbitrator>)"), "Tree"));
+  </Arbitrator>)"),
+                 "Tree"));
   CHECK(f.tick() == Status::Running);  // B ran (SUCCESS), the arbitrator reports RUNNING
   CHECK(f.tick() == Status::Success);  // the sequence completed: the tree succeeds
   CHECK(f.journal.str() == "start:Before start:B");  // the Sequence resumed at its running child

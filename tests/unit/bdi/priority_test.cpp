@@ -30,7 +30,8 @@ struct Three {
 
 }  // namespace
 
-TEST_CASE("priority: i_t is the highest-priority option whose invocation holds", "[bdi][priority]") {
+TEST_CASE("priority: i_t is the highest-priority option whose invocation holds",
+          "[bdi][priority]") {
   Three t;
   CHECK(t.f.tick() == Status::Running);
   CHECK(t.f.root().detail() == "C");
@@ -69,7 +70,8 @@ TEST_CASE("priority: A_t keeps the intention while its commitment holds", "[bdi]
   CHECK(t.trace.lastReason() == "B: commit became false; C: invoke is true (highest priority)");
 }
 
-TEST_CASE("priority: an option whose invocation holds stays the intention after its body ends", "[bdi][priority]") {
+TEST_CASE("priority: an option whose invocation holds stays the intention after its body ends",
+          "[bdi][priority]") {
   Three t;
   set(t.f, "CB", true);
   returns(t.f, "BodyB", Status::Success);
@@ -94,7 +96,8 @@ TEST_CASE("priority: the arbitrator's invocation is OR invoc_o", "[bdi][priority
   CHECK(a.invocation(f.ctx));
 }
 
-TEST_CASE("priority: the arbitrator's commitment is OR invoc_o OR commit of the intention", "[bdi][priority][generic]") {
+TEST_CASE("priority: the arbitrator's commitment is OR invoc_o OR commit of the intention",
+          "[bdi][priority][generic]") {
   Fixture f;
   REQUIRE(f.load(doc(R"(<Arbitrator ID="Main" policy="priority">
     <Option name="A"><Invoke><Check name="CA"/></Invoke><Commit><Check name="KA"/></Commit><Act/></Option>
@@ -114,7 +117,8 @@ TEST_CASE("priority: the arbitrator's commitment is OR invoc_o OR commit of the 
   CHECK(a.commitment(f.ctx));  // invoc_B
 }
 
-TEST_CASE("priority: an empty applicable set fails and drops the intention", "[bdi][priority][status]") {
+TEST_CASE("priority: an empty applicable set fails and drops the intention",
+          "[bdi][priority][status]") {
   Fixture f;
   RecordingTrace trace;
   REQUIRE(f.load(doc(R"(<Arbitrator ID="Main" policy="priority">

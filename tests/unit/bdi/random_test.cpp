@@ -31,7 +31,8 @@ std::map<std::string, int> draw(Fixture& f, int n) {
 
 }  // namespace
 
-TEST_CASE("random: the draw is proportional to the weights among applicable options only", "[bdi][random]") {
+TEST_CASE("random: the draw is proportional to the weights among applicable options only",
+          "[bdi][random]") {
   Fixture f;
   REQUIRE(f.load(doc(kWeighted)));
   set(f, "CA", true);

@@ -38,14 +38,16 @@ struct Choice {
 
 }  // namespace
 
-TEST_CASE("utility: the applicable option with the highest utility becomes the intention", "[bdi][utility]") {
+TEST_CASE("utility: the applicable option with the highest utility becomes the intention",
+          "[bdi][utility]") {
   Choice c;
   c.f.tick();
   CHECK(c.f.root().detail() == "Pass");
   CHECK(c.trace.lastReason() == "Pass: invoke is true (highest utility)");
 }
 
-TEST_CASE("utility: margin — no switch unless another option is better by more than the margin", "[bdi][utility]") {
+TEST_CASE("utility: margin — no switch unless another option is better by more than the margin",
+          "[bdi][utility]") {
   Choice c;
   c.f.tick();
   c.utilities(0.5, 0.7, true);  // better by exactly the margin: keep
@@ -54,20 +56,23 @@ TEST_CASE("utility: margin — no switch unless another option is better by more
   c.utilities(0.5, 0.71, true);
   c.f.tick();
   CHECK(c.f.root().detail() == "Shoot");
-  CHECK(c.trace.lastReason() == "Shoot: utility 0.71 exceeds Pass's 0.5 by more than the margin 0.2");
+  CHECK(c.trace.lastReason() ==
+        "Shoot: utility 0.71 exceeds Pass's 0.5 by more than the margin 0.2");
   c.utilities(0.6, 0.71, true);  // Pass is better again, but not by the margin: no chattering
   c.f.tick();
   CHECK(c.f.root().detail() == "Shoot");
 }
 
-TEST_CASE("utility: an option that is not applicable is not chosen whatever its utility", "[bdi][utility]") {
+TEST_CASE("utility: an option that is not applicable is not chosen whatever its utility",
+          "[bdi][utility]") {
   Choice c;
   c.utilities(0.5, 9.0, false);
   c.f.tick();
   CHECK(c.f.root().detail() == "Pass");
 }
 
-TEST_CASE("utility: an intention that is no longer applicable is replaced without the margin", "[bdi][utility]") {
+TEST_CASE("utility: an intention that is no longer applicable is replaced without the margin",
+          "[bdi][utility]") {
   Choice c;
   c.utilities(0.0, 0.9, true);
   c.f.tick();
