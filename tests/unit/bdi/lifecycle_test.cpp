@@ -202,3 +202,11 @@ TEST_CASE("adoptState: a changed option list starts fresh", "[bdi][reload]") {
     <Option name="X" invoke="true"><Act/></Option><Option name="B" invoke="true"><Act/></Option></Arbitrator>)")));
   CHECK_FALSE(g.root().adoptState(t.f.root()));
 }
+
+TEST_CASE("option name: defaults to the body's name", "[bdi][trace]") {
+  Fixture f;
+  REQUIRE(f.load(doc(R"(<Arbitrator ID="M" policy="priority">
+    <Option invoke="true"><Act name="Patrol"/></Option></Arbitrator>)")));
+  f.tick();
+  CHECK(f.root().detail() == "Patrol");
+}

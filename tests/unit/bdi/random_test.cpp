@@ -85,3 +85,20 @@ TEST_CASE("random: the arbitrator's invocation is OR invoc_o", "[bdi][random][ge
   set(f, "CA", true);
   CHECK(a.invocation(f.ctx));
 }
+
+TEST_CASE("random: without a random source the first applicable option is taken, and reported once",
+          "[bdi][random]") {
+  Fixture f;
+  REQUIRE(f.load(doc(kWeighted)));
+  struct Errors final : TraceSink {
+    int n = 0;
+    void error(const NodeInfo*, std::string_view) override { ++n; }
+  } errors;
+  f.ctx.trace = &errors;
+  f.ctx.rng = nullptr;
+  set(f, "CA", false);
+  f.tick();
+  f.tick();
+  CHECK(f.root().detail() == "B");
+  CHECK(errors.n == 1);
+}
