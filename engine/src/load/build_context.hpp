@@ -97,6 +97,14 @@ void registerDefinitionCompiler(const std::string& tag, DefinitionCompiler compi
 const DefinitionCompiler* findDefinitionCompiler(const std::string& tag);
 std::vector<std::string> definitionTags();
 
+// Compiles a node kind that needs the build context itself (Script, Condition, Precondition:
+// nodes whose attributes are scripts), where the registry's manifest-and-factory is not enough.
+using NodeCompiler =
+    std::function<const NodeSpec*(const NodeDef& def, const std::string& id, const std::string& path, BuildContext& ctx)>;
+void registerNodeCompiler(const std::string& id, NodeCompiler compiler);
+const NodeCompiler* findNodeCompiler(const std::string& id);
+std::vector<std::string> nodeCompilerIds();
+
 // Attribute names every element may carry that are not ports.
 bool isReservedAttribute(std::string_view name);
 // The BehaviorTree.CPP pre/post-condition attribute names.

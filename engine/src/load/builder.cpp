@@ -152,6 +152,8 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
   const bool explicitForm = def.tag == "Action" || def.tag == "Condition" || def.tag == "Control" || def.tag == "Decorator";
   if (explicitForm) {
     const AttributeDef* a = def.attribute("ID");
+    // <Condition if="..."/>: the script condition, not the explicit form of a registered node.
+    if (!a && findNodeCompiler(def.tag)) return (*findNodeCompiler(def.tag))(def, def.tag, path, *this);
     if (!a) {
       diag_.error(def.where, "<" + def.tag + "> needs an ID attribute naming the node");
       return nullptr;
@@ -161,6 +163,7 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
     diag_.error(a->where, "<" + def.tag + "> is already a node ID; an ID attribute is only allowed on "
                           "<Action>, <Condition>, <Control>, <Decorator> and <SubTree>");
   }
+  if (const NodeCompiler* nc = findNodeCompiler(id)) return (*nc)(def, id, path, *this);
   const NodeKind* kind = registry_.find(id);
   if (!kind) {
     if (definition(id)) {
@@ -169,6 +172,7 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
     } else {
       auto candidates = registry_.ids();
       for (const auto& d : definitionIds()) candidates.push_back(d);
+      for (const auto& d : nodeCompilerIds()) candidates.push_back(d);
       diag_.error(def.where, "unknown node '" + id + "'", didYouMean(id, candidates));
     }
     return nullptr;
