@@ -2,6 +2,7 @@
 # plugins and a CMake package, so a team's robot program can find_package(libero).
 include(CMakePackageConfigHelpers)
 install(DIRECTORY engine/include/libero DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/libero/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/libero)
 install(TARGETS libero_engine EXPORT liberoTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

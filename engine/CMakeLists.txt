@@ -4,8 +4,11 @@ file(GLOB_RECURSE LIBERO_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 add_library(libero_engine SHARED ${LIBERO_ENGINE_SOURCES})
 add_library(libero::engine ALIAS libero_engine)
 set_target_properties(libero_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME libero VERSION ${PROJECT_VERSION} SOVERSION 0)
+# libero/version.hpp is generated, so a plugin records the version it was built against.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in ${PROJECT_BINARY_DIR}/include/libero/version.hpp @ONLY)
 target_include_directories(libero_engine
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(libero_engine
   PUBLIC Eigen3::Eigen

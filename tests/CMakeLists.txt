@@ -14,3 +14,5 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tactics/CMakeLists.txt)
   add_subdirectory(tactics)
 endif()
+# Plugin libraries used by test_plugin (built into a test-only folder).
+add_subdirectory(plugins)

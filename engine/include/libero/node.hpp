@@ -55,6 +55,14 @@ class PortError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A value-initialised T; Eigen vectors are not zeroed by `T{}`, so they are set explicitly
+// (otherwise GCC warns, rightly, that an unbound Input<Vec2> literal may be uninitialised).
+template <class T>
+T zeroValue() {
+  if constexpr (std::is_same_v<T, Vec2>) return Vec2::Zero();
+  else return T{};
+}
+
 template <class T>
 class Input {
  public:
@@ -81,7 +89,7 @@ class Input {
            " reads a blackboard entry that was never written";
   }
   SlotId slot_ = kNoSlot;
-  T literal_{};
+  T literal_ = zeroValue<T>();
   const NodeInfo* node_ = nullptr;
   std::string port_;
 };
@@ -129,7 +137,7 @@ class NodeConfig {
   template <class T>
   Input<T> input(const std::string& port) const {
     const PortBinding& b = require(port, valueTypeOf<T>());
-    T literal{};
+    T literal = zeroValue<T>();
     if (b.slot == kNoSlot) {
       if (const T* v = std::get_if<T>(&b.literal)) literal = *v;
     }

@@ -3,10 +3,23 @@
 #include <libero/world.hpp>
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
 namespace libero {
+
+// What a platform plugin's factory gets to build one platform (see plugin.hpp). The platform's
+// own settings are YAML: a file (`configPath`) or its text (`configText`, used when no path is
+// given); both empty means the platform's defaults.
+struct PlatformConfig {
+  std::uint64_t seed = 1;        // every random choice of the run derives from it
+  std::string configPath;        // the platform's settings file, or empty
+  std::string configText;        // the same settings as YAML text, or empty
+  int teams = 2;                 // how many teams the platform drives
+  int robotsPerTeam = 5;         // robots per team
+  std::map<std::string, std::string> options;  // free-form overrides (e.g. from the command line)
+};
 
 // A robot or simulator seen through one interface: it turns each robot into world input and
 // executes motion commands. Platform adapters are plugins (platforms/<name>/); sim2d is the
