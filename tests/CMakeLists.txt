@@ -16,3 +16,5 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tactics/CMakeLists.txt)
 endif()
 # Plugin libraries used by test_plugin (built into a test-only folder).
 add_subdirectory(plugins)
+# The installed package builds an out-of-tree plugin.
+add_subdirectory(install)

@@ -26,3 +26,11 @@ if(TARGET test_plugin)
   target_compile_definitions(test_plugin PRIVATE LIBERO_TEST_PLUGIN_DIR="${LIBERO_TEST_PLUGIN_DIR}")
   target_link_libraries(test_plugin PRIVATE pugixml::pugixml)
 endif()
+
+# `libero plugins` lists the test plugins' skills with their ports and parameters (it exits 1
+# because the folder also holds refused plugins; the regular expressions decide).
+add_test(NAME cli_plugins_listing COMMAND ${CMAKE_COMMAND} -E env LIBERO_PLUGIN_PATH=${LIBERO_TEST_PLUGIN_DIR}
+  $<TARGET_FILE:libero> plugins)
+set_tests_properties(cli_plugins_listing PROPERTIES
+  PASS_REGULAR_EXPRESSION "TestCounter  \\(Action, counter\\).*input   target  int  default 3        ticks until success.*test\\.step  double  default 1  range \\[0, 10\\]  added to the count each tick"
+  FAIL_REGULAR_EXPRESSION "libero_rival\\.so  ")
