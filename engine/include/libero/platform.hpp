@@ -13,11 +13,11 @@ namespace libero {
 // own settings are YAML: a file (`configPath`) or its text (`configText`, used when no path is
 // given); both empty means the platform's defaults.
 struct PlatformConfig {
-  std::uint64_t seed = 1;        // every random choice of the run derives from it
-  std::string configPath;        // the platform's settings file, or empty
-  std::string configText;        // the same settings as YAML text, or empty
-  int teams = 2;                 // how many teams the platform drives
-  int robotsPerTeam = 5;         // robots per team
+  std::uint64_t seed = 1;                      // every random choice of the run derives from it
+  std::string configPath;                      // the platform's settings file, or empty
+  std::string configText;                      // the same settings as YAML text, or empty
+  int teams = 2;                               // how many teams the platform drives
+  int robotsPerTeam = 5;                       // robots per team
   std::map<std::string, std::string> options;  // free-form overrides (e.g. from the command line)
 };
 
