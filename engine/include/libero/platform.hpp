@@ -3,6 +3,7 @@
 #include <libero/world.hpp>
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,18 @@ struct FieldView {
   std::vector<Event> events;  // what happened during the last step
   double fieldLength = 9.0, fieldWidth = 6.0, goalWidth = 1.5, penaltyAreaLength = 1.65,
          penaltyAreaWidth = 4.0, centreCircleRadius = 0.75;
+};
+
+// What a platform plugin's factory gets to build one platform (see plugin.hpp). The platform's
+// own settings are YAML: a file (`configPath`) or its text (`configText`, used when no path is
+// given); both empty means the platform's defaults.
+struct PlatformConfig {
+  std::uint64_t seed = 1;                      // every random choice of the run derives from it
+  std::string configPath;                      // the platform's settings file, or empty
+  std::string configText;                      // the same settings as YAML text, or empty
+  int teams = 2;                               // how many teams the platform drives
+  int robotsPerTeam = 5;                       // robots per team
+  std::map<std::string, std::string> options;  // free-form overrides (e.g. from the command line)
 };
 
 // A robot or simulator seen through one interface: it turns each robot into world input and
