@@ -1,5 +1,7 @@
 #pragma once
 #include <libero/behavior.hpp>
+#include <libero/definition.hpp>
+#include <libero/error.hpp>
 #include <libero/manifest.hpp>
 
 #include <functional>
@@ -12,9 +14,15 @@ namespace libero {
 
 using NodeFactory = std::function<std::unique_ptr<Behavior>(NodeConfig&)>;
 
+// A node kind's own load-time checks beyond names, types and child counts (for example "msec
+// must not be negative", "success_count exceeds the number of children"). Called by the builder
+// after the element's ports are bound; reports problems into diag at the element's locations.
+using NodeCheck = std::function<void(const NodeDef& element, const std::vector<PortBinding>& ports, Diagnostics& diag)>;
+
 struct NodeKind {
   NodeManifest manifest;
   NodeFactory factory;
+  NodeCheck check;  // optional
 };
 
 // Every node kind the builder can bind a name to: the engine's built-in nodes and the skills of
@@ -24,6 +32,7 @@ class Registry {
  public:
   // Returns false (and changes nothing) if the id is taken; error says by whom.
   bool add(NodeManifest manifest, NodeFactory factory, std::string* error = nullptr);
+  bool add(NodeKind kind, std::string* error = nullptr);
 
   template <class T>
   bool addSkill(NodeManifest manifest, std::string* error = nullptr) {

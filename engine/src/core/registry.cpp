@@ -3,6 +3,11 @@
 namespace libero {
 
 bool Registry::add(NodeManifest manifest, NodeFactory factory, std::string* error) {
+  return add(NodeKind{std::move(manifest), std::move(factory), {}}, error);
+}
+
+bool Registry::add(NodeKind kind, std::string* error) {
+  const NodeManifest& manifest = kind.manifest;
   auto it = kinds_.find(manifest.id);
   if (it != kinds_.end()) {
     if (error)
@@ -11,7 +16,7 @@ bool Registry::add(NodeManifest manifest, NodeFactory factory, std::string* erro
     return false;
   }
   std::string id = manifest.id;
-  kinds_.emplace(std::move(id), NodeKind{std::move(manifest), std::move(factory)});
+  kinds_.emplace(std::move(id), std::move(kind));
   return true;
 }
 

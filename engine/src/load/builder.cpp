@@ -187,6 +187,7 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
   auto* spec = makeSpec<KindSpec>(def, id, path);
   spec->kind = kind;
   spec->ports = bindPorts(m, def, {});
+  if (kind->check) kind->check(def, spec->ports, diag_);
   for (const auto& p : m.params) {
     if (params_.declare(p) == kNoParam)
       diag_.error(def.where, "parameter '" + p.name + "' of " + id + " clashes in type with another declaration");

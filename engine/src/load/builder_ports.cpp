@@ -2,6 +2,7 @@
 #include "load/builder_impl.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 
 namespace libero {
@@ -68,8 +69,12 @@ std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const 
         b.slot = key(*k, port.type, where);
       }
     } else if (port.direction != PortDirection::Input) {
+      // Suggest the key the author probably meant: the literal itself when it looks like a key.
+      const bool looksLikeKey = !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) {
+        return std::isalnum(c) || c == '_' || c == '@' || c == '/';
+      });
       diag_.error(where, "output port '" + port.name + "' of '" + manifest.id + "' needs a blackboard reference",
-                  "write " + port.name + "=\"{" + port.name + "}\"");
+                  "write " + port.name + "=\"{" + (looksLikeKey ? text : port.name) + "}\"");
     } else if (auto v = parseLiteral(port.type, text)) {
       b.literal = std::move(*v);
     } else {

@@ -6,7 +6,7 @@
 namespace libero {
 
 void registerBuiltinNodes(Registry& registry) {
-  for (auto& kind : builtinTreeNodes()) registry.add(std::move(kind.manifest), std::move(kind.factory));
+  for (auto& kind : builtinTreeNodes()) registry.add(std::move(kind));
 }
 
 }  // namespace libero

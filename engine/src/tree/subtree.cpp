@@ -27,22 +27,25 @@ struct SubTreeSpec : NodeSpec {
   }
 };
 
-const NodeSpec* compileBehaviorTree(const NodeDef& def, const NodeDef& callSite, const std::string& path,
-                                    BuildContext& ctx) {
+const NodeSpec* compileBehaviorTree(const NodeDef& def, const NodeDef& callSite,
+                                    const std::string& path, BuildContext& ctx) {
   if (def.children.size() != 1) {
-    ctx.diag().error(def.where, "<BehaviorTree ID=\"" + def.attributeOr("ID") + "\"> must have exactly one root node, found " +
+    ctx.diag().error(def.where, "<BehaviorTree ID=\"" + def.attributeOr("ID") +
+                                    "\"> must have exactly one root node, found " +
                                     std::to_string(def.children.size()));
     return nullptr;
   }
   const std::string id = def.attributeOr("ID");
   auto* spec = ctx.makeSpec<SubTreeSpec>(callSite, id, path);
-  const NodeSpec* root = ctx.compileNode(def.children.front(), ctx.childPath(path, def.children, 0));
+  const NodeSpec* root =
+      ctx.compileNode(def.children.front(), ctx.childPath(path, def.children, 0));
   if (!root) return nullptr;
   spec->children.push_back(root);
   return spec;
 }
 
-[[maybe_unused]] const bool registered = (registerDefinitionCompiler("BehaviorTree", compileBehaviorTree), true);
+[[maybe_unused]] const bool registered =
+    (registerDefinitionCompiler("BehaviorTree", compileBehaviorTree), true);
 
 }  // namespace
 
