@@ -1,0 +1,243 @@
+// Behaviour-tree tick cost, load/build time and memory (docs/trees.md, "Performance").
+//
+// Trees are generated: N nodes in heap layout with fan-out 10 (node i's children are
+// 10i+1 .. 10i+10), inner nodes are Sequences, leaves are BenchCopy skills that read the double
+// entry {in_k} and write {out_k}. Every tick visits every node. The baseline ticks the same leaf
+// objects from a flat array, so the ratio shows what the tree structure itself costs.
+#include <benchmark/benchmark.h>
+#include <libero/loader.hpp>
+#include <libero/program.hpp>
+#include <libero/registry.hpp>
+
+#include <malloc.h>
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <string>
+#include <vector>
+
+// ---- heap accounting ------------------------------------------------------------------------
+// Replacing the global operator new/delete with malloc/free is correct; GCC's inliner pairs the
+// replaced operators with std::allocator calls and warns wrongly, so the warning is off here.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+namespace {
+std::atomic<std::size_t> gAllocs{0};
+std::atomic<std::size_t> gBytes{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  gAllocs.fetch_add(1, std::memory_order_relaxed);
+  gBytes.fetch_add(n, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+using namespace libero;
+
+struct HeapDelta {
+  std::size_t allocs0 = gAllocs.load(), bytes0 = gBytes.load();
+  std::size_t live0 = mallinfo2().uordblks;
+  std::size_t allocs() const { return gAllocs.load() - allocs0; }
+  std::size_t bytes() const { return gBytes.load() - bytes0; }
+  std::size_t live() const { return mallinfo2().uordblks - live0; }
+};
+
+// The bench leaf: out = in + 1.
+class BenchCopy final : public SyncSkill {
+ public:
+  explicit BenchCopy(NodeConfig& c)
+      : SyncSkill(c), in_(c.input<double>("in")), out_(c.output<double>("out")) {}
+
+ private:
+  Status evaluate(TickContext& ctx) override {
+    out_.set(ctx, in_.get(ctx) + 1.0);
+    return Status::Success;
+  }
+  Input<double> in_;
+  Output<double> out_;
+};
+
+Registry makeRegistry() {
+  Registry r;
+  registerBuiltinNodes(r);
+  NodeManifest m{"BenchCopy", NodeCategory::Action, "out = in + 1", {}, {}, "bench", 0, 0};
+  m.ports = {inputPort("in", ValueType::Double), outputPort("out", ValueType::Double)};
+  r.addSkill<BenchCopy>(m);
+  return r;
+}
+
+const Registry& registry() {
+  static const Registry r = makeRegistry();
+  return r;
+}
+
+std::string treeXml(int n) {
+  std::string xml =
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n<BehaviorTree ID=\"Main\">\n";
+  int leaf = 0;
+  auto emit = [&](auto&& self, int i) -> void {
+    const int first = 10 * i + 1;
+    if (first >= n) {
+      xml += "<BenchCopy in=\"{in_" + std::to_string(leaf) + "}\" out=\"{out_" +
+             std::to_string(leaf) + "}\"/>\n";
+      ++leaf;
+      return;
+    }
+    xml += "<Sequence>\n";
+    for (int c = first; c < first + 10 && c < n; ++c) self(self, c);
+    xml += "</Sequence>\n";
+  };
+  emit(emit, 0);
+  xml += "</BehaviorTree>\n</root>\n";
+  return xml;
+}
+
+// One built, instantiated tree ready to tick.
+struct Bench {
+  explicit Bench(int n) : xml(treeXml(n)) {
+    Diagnostics diag;
+    Document doc = readXml(xml, "bench.xml", diag);
+    program = buildProgram(registry(), schema, params, {doc}, "", diag);
+    if (!program) {
+      std::fprintf(stderr, "%s\n", diag.str().c_str());
+      std::abort();
+    }
+    blackboard = std::make_unique<Blackboard>(schema);
+    values = Parameters(params);
+    root = program->instantiate();
+    for (const auto& key : schema.keys())
+      if (key.rfind("in_", 0) == 0) blackboard->set<double>(schema.find(key), 1.0);
+    ctx.blackboard = blackboard.get();
+    ctx.params = &values;
+    ctx.motion = &motion;
+    forEachNode(*root, [&](const Behavior& b, int) {
+      ++nodes;
+      if (b.children().empty()) leaves.push_back(const_cast<Behavior*>(&b));
+    });
+  }
+  void tick() {
+    Status s = root->tick(ctx);
+    if (isCompleted(s)) root->reset();
+    ctx.time += 0.01;
+  }
+
+  std::string xml;
+  BlackboardSchema schema;
+  ParamTable params;
+  std::shared_ptr<const Program> program;
+  std::unique_ptr<Blackboard> blackboard;
+  Parameters values;
+  MotionCommand motion;
+  TickContext ctx;
+  std::unique_ptr<Behavior> root;
+  std::size_t nodes = 0;
+  std::vector<Behavior*> leaves;
+};
+
+void BM_TreeTick(benchmark::State& state) {
+  Bench b(static_cast<int>(state.range(0)));
+  for (int i = 0; i < 10; ++i) b.tick();  // warm up: string capacities, first writes
+  HeapDelta heap;
+  constexpr int kProbe = 1000;
+  for (int i = 0; i < kProbe; ++i) b.tick();
+  const double allocsPerTick = static_cast<double>(heap.allocs()) / kProbe;
+  for (auto _ : state) {
+    b.tick();
+    benchmark::ClobberMemory();
+  }
+  state.counters["nodes"] = static_cast<double>(b.nodes);
+  state.counters["per_node"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * b.nodes),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["allocs_per_tick"] = allocsPerTick;
+}
+BENCHMARK(BM_TreeTick)->Arg(1000)->Arg(10000);
+
+// Baseline: the same leaves ticked from a flat array (no control nodes at all).
+void BM_FlatLeaves(benchmark::State& state) {
+  Bench b(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    for (Behavior* leaf : b.leaves) {
+      leaf->tick(b.ctx);
+      leaf->reset();
+    }
+    benchmark::ClobberMemory();
+  }
+  state.counters["leaves"] = static_cast<double>(b.leaves.size());
+  state.counters["per_leaf"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * b.leaves.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FlatLeaves)->Arg(1000)->Arg(10000);
+
+void BM_ReadXml(benchmark::State& state) {
+  const std::string xml = treeXml(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    Diagnostics diag;
+    benchmark::DoNotOptimize(readXml(xml, "bench.xml", diag));
+  }
+}
+BENCHMARK(BM_ReadXml)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void BM_BuildProgram(benchmark::State& state) {
+  const std::string xml = treeXml(static_cast<int>(state.range(0)));
+  Diagnostics diag;
+  const Document doc = readXml(xml, "bench.xml", diag);
+  std::size_t live = 0;
+  for (auto _ : state) {
+    BlackboardSchema schema;
+    ParamTable params;
+    HeapDelta heap;
+    auto program = buildProgram(registry(), schema, params, {doc}, "", diag);
+    state.PauseTiming();
+    live = heap.live();  // what the program and its schema keep
+    program.reset();
+    state.ResumeTiming();
+  }
+  state.counters["program_bytes_per_node"] =
+      static_cast<double>(live) / static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_BuildProgram)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void BM_Instantiate(benchmark::State& state) {
+  Bench b(static_cast<int>(state.range(0)));
+  std::size_t bytes = 0, live = 0;
+  for (auto _ : state) {
+    HeapDelta heap;
+    auto root = b.program->instantiate();
+    state.PauseTiming();
+    bytes = heap.bytes();
+    live = heap.live();
+    root.reset();
+    state.ResumeTiming();
+  }
+  state.counters["bytes_per_node"] = static_cast<double>(bytes) / static_cast<double>(b.nodes);
+  state.counters["live_bytes_per_node"] = static_cast<double>(live) / static_cast<double>(b.nodes);
+}
+BENCHMARK(BM_Instantiate)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// The whole load: read, build, instantiate.
+void BM_LoadBuildInstantiate(benchmark::State& state) {
+  const std::string xml = treeXml(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    Diagnostics diag;
+    BlackboardSchema schema;
+    ParamTable params;
+    Document doc = readXml(xml, "bench.xml", diag);
+    auto program = buildProgram(registry(), schema, params, {doc}, "", diag);
+    auto root = program->instantiate();
+    benchmark::DoNotOptimize(root.get());
+  }
+}
+BENCHMARK(BM_LoadBuildInstantiate)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
