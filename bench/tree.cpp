@@ -189,37 +189,31 @@ BENCHMARK(BM_ReadXml)->Arg(10000)->Unit(benchmark::kMillisecond);
 void BM_BuildProgram(benchmark::State& state) {
   const std::string xml = treeXml(static_cast<int>(state.range(0)));
   Diagnostics diag;
-  const Document doc = readXml(xml, "bench.xml", diag);
-  std::size_t live = 0;
+  const std::vector<Document> docs{readXml(xml, "bench.xml", diag)};
   for (auto _ : state) {
     BlackboardSchema schema;
     ParamTable params;
-    HeapDelta heap;
-    auto program = buildProgram(registry(), schema, params, {doc}, "", diag);
-    state.PauseTiming();
-    live = heap.live();  // what the program and its schema keep
-    program.reset();
-    state.ResumeTiming();
+    benchmark::DoNotOptimize(buildProgram(registry(), schema, params, docs, "", diag));
   }
+  // What a program and its schema keep on the heap, measured once outside the timing.
+  BlackboardSchema schema;
+  ParamTable params;
+  HeapDelta heap;
+  auto program = buildProgram(registry(), schema, params, docs, "", diag);
   state.counters["program_bytes_per_node"] =
-      static_cast<double>(live) / static_cast<double>(state.range(0));
+      static_cast<double>(heap.live()) / static_cast<double>(state.range(0));
 }
 BENCHMARK(BM_BuildProgram)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 void BM_Instantiate(benchmark::State& state) {
   Bench b(static_cast<int>(state.range(0)));
-  std::size_t bytes = 0, live = 0;
-  for (auto _ : state) {
-    HeapDelta heap;
-    auto root = b.program->instantiate();
-    state.PauseTiming();
-    bytes = heap.bytes();
-    live = heap.live();
-    root.reset();
-    state.ResumeTiming();
-  }
-  state.counters["bytes_per_node"] = static_cast<double>(bytes) / static_cast<double>(b.nodes);
-  state.counters["live_bytes_per_node"] = static_cast<double>(live) / static_cast<double>(b.nodes);
+  for (auto _ : state) benchmark::DoNotOptimize(b.program->instantiate());
+  HeapDelta heap;
+  auto root = b.program->instantiate();
+  state.counters["bytes_per_node"] =
+      static_cast<double>(heap.bytes()) / static_cast<double>(b.nodes);
+  state.counters["live_bytes_per_node"] =
+      static_cast<double>(heap.live()) / static_cast<double>(b.nodes);
 }
 BENCHMARK(BM_Instantiate)->Arg(10000)->Unit(benchmark::kMillisecond);
 
@@ -230,8 +224,9 @@ void BM_LoadBuildInstantiate(benchmark::State& state) {
     Diagnostics diag;
     BlackboardSchema schema;
     ParamTable params;
-    Document doc = readXml(xml, "bench.xml", diag);
-    auto program = buildProgram(registry(), schema, params, {doc}, "", diag);
+    std::vector<Document> docs;
+    docs.push_back(readXml(xml, "bench.xml", diag));
+    auto program = buildProgram(registry(), schema, params, docs, "", diag);
     auto root = program->instantiate();
     benchmark::DoNotOptimize(root.get());
   }

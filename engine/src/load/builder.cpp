@@ -32,6 +32,7 @@ std::optional<std::string> referencedKey(const std::string& value, const std::st
 }  // namespace
 
 bool isHookAttribute(std::string_view name) {
+  if (name.empty() || name[0] != '_') return false;  // the common case, without a set lookup
   static const std::set<std::string_view> names = {"_failureIf", "_successIf", "_skipIf", "_while",
                                                    "_onSuccess", "_onFailure", "_onHalted", "_post"};
   return names.count(name) > 0;
@@ -56,10 +57,14 @@ void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id
   spec.info.path = path;
   spec.info.where = def.where;
   std::uint64_t h = fnv(1469598103934665603ull, def.tag);
-  std::vector<std::pair<std::string, std::string>> attrs;
-  for (const auto& a : def.attributes) attrs.emplace_back(a.name, a.value);
-  std::sort(attrs.begin(), attrs.end());
-  for (const auto& [n, v] : attrs) h = fnv(fnv(h, n), v);
+  // Attributes in name order, so that reordering them does not change the fingerprint.
+  std::vector<const AttributeDef*> attrs;
+  attrs.reserve(def.attributes.size());
+  for (const auto& a : def.attributes) attrs.push_back(&a);
+  std::sort(attrs.begin(), attrs.end(), [](const AttributeDef* a, const AttributeDef* b) {
+    return a->name != b->name ? a->name < b->name : a->value < b->value;
+  });
+  for (const AttributeDef* a : attrs) h = fnv(fnv(h, a->name), a->value);
   for (const auto& c : def.children) h = fnv(fnv(h, c.tag), c.attributeOr("name"));
   spec.info.fingerprint = h;
 }
@@ -71,24 +76,31 @@ const NodeDef* Builder::definition(const std::string& id) const {
   return it == definitions_.end() ? nullptr : it->second;
 }
 
+// The instance name of a child element as a view into the definition (no allocation: this runs
+// for every sibling of every node).
+static std::string_view instanceName(const NodeDef& d) {
+  if (const AttributeDef* n = d.attribute("name")) return n->value;
+  const std::string_view tag = d.tag;
+  if (tag == "SubTree" || tag == "Action" || tag == "Condition" || tag == "Control" || tag == "Decorator") {
+    if (const AttributeDef* id = d.attribute("ID")) return id->value;
+  }
+  return tag;
+}
+
 std::string Builder::childPath(const std::string& parentPath, const std::vector<NodeDef>& siblings,
                                std::size_t i) const {
-  auto nameOf = [](const NodeDef& d) {
-    std::string id = d.tag == "SubTree" || d.tag == "Action" || d.tag == "Condition" || d.tag == "Control" ||
-                             d.tag == "Decorator"
-                         ? d.attributeOr("ID", d.tag)
-                         : d.tag;
-    return d.attributeOr("name", id);
-  };
-  std::string name = nameOf(siblings[i]);
+  const std::string_view name = instanceName(siblings[i]);
   int same = 0, before = 0;
   for (std::size_t j = 0; j < siblings.size(); ++j) {
-    if (nameOf(siblings[j]) == name) {
+    if (instanceName(siblings[j]) == name) {
       ++same;
       if (j < i) ++before;
     }
   }
-  std::string path = parentPath.empty() ? name : parentPath + "/" + name;
+  std::string path;
+  path.reserve(parentPath.size() + 1 + name.size() + 4);
+  if (!parentPath.empty()) path.append(parentPath).push_back('/');
+  path.append(name);
   if (same > 1) path += "#" + std::to_string(before + 1);
   return path;
 }
@@ -280,7 +292,7 @@ SlotId Builder::declareChecked(const std::string& qualified, ValueType type, Sco
                 first != firstUse_.end() ? "first declared at " + first->second.str() : std::string());
     return kNoSlot;
   }
-  firstUse_.emplace(id, where);
+  firstUse_.try_emplace(id, where);  // try_emplace: no SourceLocation copy for known slots
   return id;
 }
 

@@ -27,6 +27,7 @@ std::optional<std::string> referencedKey(const std::string& value, const std::st
 std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const NodeDef& def,
                                             const std::vector<std::string>& extraAttributes) {
   std::vector<PortBinding> out;
+  out.reserve(manifest.ports.size());
   for (const auto& a : def.attributes) {
     if (isReservedAttribute(a.name) || !isPortName(a.name)) continue;
     if (manifest.port(a.name)) continue;
