@@ -1,5 +1,7 @@
 #include "support/fixtures.hpp"
 
+#include <libero/world_keys.hpp>
+
 namespace libero::test {
 
 namespace {
@@ -74,6 +76,7 @@ class TypedPorts final : public SyncSkill {
 Fixture::Fixture() {
   gJournal = &journal;
   registerBuiltinNodes(registry);
+  declareWorldKeys(schema);  // as every robot has them (docs/world.md)
   NodeManifest action{"Action", NodeCategory::Action, "scripted test action", {}, {}, "test", 0, 0};
   action.id = "Act";
   action.ports = {inputPort("value", ValueType::Any, "anything", std::string("0"))};
