@@ -17,3 +17,7 @@ if(LIBERO_BUILD_TESTS)
     libero_add_test(test_sim2d ${SIM2D_TEST_SOURCES} LIBS libero_sim2d_core)
   endif()
 endif()
+
+# The platform plugin (libero_sim2d.so in the plugin folder).
+libero_add_plugin(sim2d ${CMAKE_CURRENT_SOURCE_DIR}/plugin/sim2d_platform.cpp)
+target_link_libraries(sim2d PRIVATE libero_sim2d_core)

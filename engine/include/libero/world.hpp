@@ -17,6 +17,22 @@ struct PerceivedRobot {
   bool teammate = false;
   bool fallen = false;
   double age = 0;       // seconds since this observation
+  // What a teammate said of itself in its last team message (docs/team.md); defaults when
+  // the robot was only seen.
+  std::string role;
+  double timeToBall = 1e9;  // its own estimate, seconds
+  bool passSignal = false;  // it asks the receiver to go to passTarget
+  int passReceiver = 0;     // player number the pass is meant for
+  Vec2 passTarget{0, 0};
+};
+
+// A teammate's ball observation from its team message, for the team ball (largest cluster,
+// weights e^(-alpha d)).
+struct TeamBallObservation {
+  int number = 0;
+  Vec2 ball{0, 0};      // field frame
+  double distance = 0;  // the observer's distance to the ball when it saw it
+  double age = 0;       // seconds since that sighting
 };
 
 // What one robot knows about the world this cycle, in field coordinates (metres, radians;
@@ -42,6 +58,7 @@ struct WorldModel {
 
   std::vector<PerceivedRobot> teammates;  // from perception and team messages
   std::vector<PerceivedRobot> opponents;  // as perceived
+  std::vector<TeamBallObservation> teamBalls;  // teammates' ball sightings (team messages)
 
   GameState gameState = GameState::Initial;
   bool kickoffOwn = false;
