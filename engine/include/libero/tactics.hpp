@@ -72,6 +72,7 @@ struct ParamExplanation {
   std::string name, unit;
   ValueType type = ValueType::Double;
   double min = 0, max = 0;
+  std::string range;  // "[0.05, 0.5] m/s", or the type name for non-numeric parameters
   Value defaultValue;
   std::optional<Value> role;
   std::vector<ParamContribution> tuners;  // in the order they apply

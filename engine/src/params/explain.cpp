@@ -26,6 +26,7 @@ std::vector<ParamExplanation> ParameterComposer::explain(TickContext& ctx) const
     e.type = spec.type;
     e.min = spec.min;
     e.max = spec.max;
+    e.range = describeRange(spec);
     e.defaultValue = spec.defaultValue;
     const bool hasRole = p < role_.size() && role_[p];
     if (hasRole) e.role = *role_[p];
