@@ -125,7 +125,15 @@ class ParameterComposer {
     double changedAt = 0;
     signed char forced = -1;  // -1: evaluated, 0/1: pinned
   };
+  // What the tick needs of one parameter, rebuilt when a layer or the table changes.
+  struct Plan {
+    enum Kind : std::uint8_t { Double, Int, Other, Overridden } kind = Other;
+    std::uint32_t baseSource = 0;
+    std::uint32_t first = 0, count = 0;  // its contributions in the tactics' merge order
+    double base = 0, min = 0, max = 0;
+  };
   void sync();
+  void rebuildPlan();
   void runDirector(TickContext& ctx);
   void evaluateTuners(TickContext& ctx);
   bool validate(ParamId id, const Value& v, const SourceLocation& where, Diagnostics& diag,
@@ -137,8 +145,10 @@ class ParameterComposer {
   std::vector<std::optional<Value>> role_, override_;
   std::vector<FlagState> flags_;
   std::vector<unsigned char> active_;  // per tuner, this tick
-  std::vector<std::uint32_t> source_;  // per parameter: the winner's index in data_->sources
+  std::vector<std::uint32_t> source_;  // per parameter: the winner (composer_detail sources)
+  std::vector<Plan> plan_;
   std::size_t synced_ = 0;
+  bool planDirty_ = true;
 };
 
 }  // namespace libero

@@ -20,69 +20,11 @@ std::string_view sourceName(const TacticsData* d, std::uint32_t source) {
   }
 }
 
-FoldResult foldNumeric(const TacticsData* d, ParamId p, const ParamSpec& spec, double base,
-                       std::uint32_t baseSource, const unsigned char* active, TickContext& ctx,
-                       std::vector<ParamContribution>* record) {
-  FoldResult r{base, baseSource, false};
-  if (!d) return r;
-  const Contribution* c = nullptr;
-  const std::size_t n = d->contributionsOf(p, c);
-  int lastOverride = -1;  // tuner of the last override applied, for the run-time conflict trace
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t t = c[k].tuner;
-    const Setpoint& sp = *c[k].setpoint;
-    const Tuner& tuner = d->tuners[t];
-    if (record)
-      record->push_back(
-          {tuner.name, sp.mode, tuner.priority, sp.weight, active[t] != 0, sp.literal, {}});
-    if (!active[t]) continue;
-    double x = sp.number;
-    if (sp.expr) {
-      try {
-        x = sp.expr->number(ctx);
-      } catch (const std::exception& e) {
-        if (ctx.trace) ctx.trace->error(nullptr, e.what());
-        continue;  // a failing setpoint contributes nothing this tick
-      }
-      if (record) record->back().value = Value(x);
-    }
-    const double before = r.value;
-    switch (sp.mode) {
-      case MergeMode::Override:
-        if (lastOverride >= 0 && d->tuners[lastOverride].priority == tuner.priority && ctx.trace) {
-          for (const auto& conflict : d->conflicts)
-            if (conflict.param == p && conflict.winner == t &&
-                conflict.loser == static_cast<std::uint32_t>(lastOverride))
-              ctx.trace->error(nullptr, conflict.message);
-        }
-        lastOverride = static_cast<int>(t);
-        r.value = x;
-        break;
-      case MergeMode::Min: r.value = std::min(r.value, x); break;
-      case MergeMode::Max: r.value = std::max(r.value, x); break;
-      case MergeMode::Sum: r.value += x; break;
-      case MergeMode::Blend: r.value += sp.weight * (x - r.value); break;
-    }
-    // The winner is the last setpoint that decided the value: an override always does, the
-    // other modes when they changed it.
-    if (sp.mode == MergeMode::Override || r.value != before) r.source = kFirstTuner + 2 * t;
-    if (record) record->back().result = Value(r.value);
-  }
-  if (r.value < spec.min || r.value > spec.max || std::isnan(r.value)) {
-    // A NaN (a script dividing by zero) has no place in the range: keep the lower layers' value.
-    r.value = std::isnan(r.value) ? base : std::clamp(r.value, spec.min, spec.max);
-    r.clamped = true;
-    if (r.source >= kFirstTuner) r.source |= 1u;  // the "(clamped)" name of the same tuner
-  }
-  return r;
-}
-
-Value toParamValue(ValueType type, double v) {
-  if (type == ValueType::Int) {
-    v = std::clamp(v, -9.2e18, 9.2e18);
-    return Value(static_cast<std::int64_t>(std::llround(v)));
-  }
-  return Value(v);
+void traceConflict(const TacticsData& d, ParamId p, std::uint32_t winner, std::uint32_t loser,
+                   TickContext& ctx) {
+  for (const auto& conflict : d.conflicts)
+    if (conflict.param == p && conflict.winner == winner && conflict.loser == loser)
+      ctx.trace->error(nullptr, conflict.message);
 }
 
 }  // namespace composer_detail
@@ -104,6 +46,28 @@ void ParameterComposer::sync() {
   role_.resize(synced_);
   override_.resize(synced_);
   source_.resize(synced_, kDefault);
+  plan_.resize(synced_);
+  planDirty_ = true;
+}
+
+void ParameterComposer::rebuildPlan() {
+  for (ParamId p = 0; p < synced_; ++p) {
+    const ParamSpec& spec = table_.spec(p);
+    Plan& pl = plan_[p];
+    pl.baseSource = role_[p] ? kRole : kDefault;
+    const Value& base = role_[p] ? *role_[p] : spec.defaultValue;
+    pl.kind = override_[p]                     ? Plan::Overridden
+              : spec.type == ValueType::Double ? Plan::Double
+              : spec.type == ValueType::Int    ? Plan::Int
+                                               : Plan::Other;
+    pl.base = numericValue(base).value_or(0);
+    pl.min = spec.min;
+    pl.max = spec.max;
+    const Contribution* c = nullptr;
+    pl.count = data_ ? static_cast<std::uint32_t>(data_->contributionsOf(p, c)) : 0;
+    pl.first = pl.count ? static_cast<std::uint32_t>(c - data_->contributions.data()) : 0;
+  }
+  planDirty_ = false;
 }
 
 void ParameterComposer::evaluateTuners(TickContext& ctx) {
@@ -119,40 +83,53 @@ void ParameterComposer::evaluateTuners(TickContext& ctx) {
 
 void ParameterComposer::compose(TickContext& ctx, Parameters& out) {
   sync();
+  if (planDirty_) rebuildPlan();
   if (out.size() != table_.size()) out.resize(table_);
   if (data_) {
     runDirector(ctx);
     evaluateTuners(ctx);
   }
   const unsigned char* active = active_.data();
+  const Contribution* all = data_ ? data_->contributions.data() : nullptr;
   for (ParamId p = 0; p < synced_; ++p) {
-    const ParamSpec& spec = table_.spec(p);
-    const Value& base = role_[p] ? *role_[p] : spec.defaultValue;
-    std::uint32_t source = role_[p] ? kRole : kDefault;
-    const Value* result = &base;
-    Value number;
-    if (override_[p]) {
-      result = &*override_[p];
-      source = kOverride;
-    } else if (isNumeric(spec.type)) {
-      FoldResult f = foldNumeric(data_, p, spec, *numericValue(base), source, active, ctx, nullptr);
-      number = toParamValue(spec.type, f.value);
-      result = &number;
-      source = f.source;
-    } else if (data_) {
-      // Non-numeric parameters take overrides only (checked at load time).
-      const Contribution* c = nullptr;
-      const std::size_t n = data_->contributionsOf(p, c);
-      for (std::size_t k = 0; k < n; ++k) {
-        if (!active[c[k].tuner]) continue;
-        result = &c[k].setpoint->literal;
-        source = kFirstTuner + 2 * c[k].tuner;
+    const Plan& pl = plan_[p];
+    std::uint32_t source = pl.baseSource;
+    if (pl.kind == Plan::Double || pl.kind == Plan::Int) {
+      FoldResult f = pl.count ? fold(*data_, p, pl.base, source, pl.min, pl.max, all + pl.first,
+                                     pl.count, active, ctx, nullptr)
+                              : FoldResult{pl.base, source, false};
+      // Compare in place: rewriting an unchanged value is the common case and costs a variant copy.
+      if (pl.kind == Plan::Double) {
+        const double* cur = std::get_if<double>(&out.value(p));
+        if (cur && *cur == f.value && source_[p] == f.source) continue;
+        out.set(p, Value(f.value));
+      } else {
+        const std::int64_t v = toInt(f.value);
+        const std::int64_t* cur = std::get_if<std::int64_t>(&out.value(p));
+        if (cur && *cur == v && source_[p] == f.source) continue;
+        out.set(p, Value(v));
       }
+      source = f.source;
+    } else {
+      const Value* result = &(role_[p] ? *role_[p] : table_.spec(p).defaultValue);
+      if (pl.kind == Plan::Overridden) {
+        result = &*override_[p];
+        source = kOverride;
+      } else {
+        // Non-numeric parameters take overrides only (checked at load time).
+        for (std::uint32_t k = 0; k < pl.count; ++k) {
+          const Contribution& c = all[pl.first + k];
+          if (!active[c.tuner]) continue;
+          result = &c.setpoint->literal;
+          source = kFirstTuner + 2 * c.tuner;
+        }
+      }
+      if (source_[p] == source && out.value(p) == *result) continue;
+      out.set(p, *result);
     }
-    if (source_[p] == source && out.value(p) == *result) continue;
-    out.set(p, *result);
     source_[p] = source;
-    if (ctx.trace) ctx.trace->parameter(spec.name, *result, sourceName(data_, source));
+    if (ctx.trace)
+      ctx.trace->parameter(table_.spec(p).name, out.value(p), sourceName(data_, source));
   }
 }
 

@@ -34,9 +34,12 @@ std::vector<ParamExplanation> ParameterComposer::explain(TickContext& ctx) const
     std::uint32_t source = hasRole ? kRole : kDefault;
     Value value = base;
     if (isNumeric(spec.type)) {
-      FoldResult f =
-          foldNumeric(data_, p, spec, *numericValue(base), source, active.data(), ctx, &e.tuners);
-      value = toParamValue(spec.type, f.value);
+      const Contribution* c = nullptr;
+      const std::size_t n = data_ ? data_->contributionsOf(p, c) : 0;
+      FoldResult f = n ? fold(*data_, p, *numericValue(base), source, spec.min, spec.max, c, n,
+                              active.data(), ctx, &e.tuners)
+                       : FoldResult{*numericValue(base), source, false};
+      value = spec.type == ValueType::Int ? Value(toInt(f.value)) : Value(f.value);
       source = f.source;
       e.clamped = f.clamped;
     } else if (data_) {

@@ -59,7 +59,7 @@ bool ParameterComposer::setRoleLayer(const std::map<std::string, Value>& values,
     else
       next[id] = std::move(v);
   }
-  if (ok) role_ = std::move(next);
+  if (ok) role_ = std::move(next), planDirty_ = true;
   return ok;
 }
 
@@ -90,7 +90,7 @@ bool ParameterComposer::setRoleLayer(const std::map<std::string, ParamText>& val
       next[id] = std::move(*v);
     }
   }
-  if (ok) role_ = std::move(next);
+  if (ok) role_ = std::move(next), planDirty_ = true;
   return ok;
 }
 
@@ -106,12 +106,13 @@ bool ParameterComposer::setOverride(const std::string& name, const Value& value,
   Value v = normalised(table_.spec(id), value);
   if (!validate(id, v, {}, diag, "override")) return false;
   override_[id] = std::move(v);
+  planDirty_ = true;
   return true;
 }
 
 void ParameterComposer::clearOverride(const std::string& name) {
   sync();
-  if (ParamId id = table_.find(name); id != kNoParam) override_[id].reset();
+  if (ParamId id = table_.find(name); id != kNoParam) override_[id].reset(), planDirty_ = true;
 }
 
 }  // namespace libero

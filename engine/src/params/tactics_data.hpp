@@ -62,9 +62,15 @@ struct Tuner {
   std::vector<SourceLocation> exclusiveWhere;
 };
 
-// One setpoint in a parameter's merge order.
+// One setpoint in a parameter's merge order, with what the merge needs copied in so that the
+// tick reads one contiguous array.
 struct Contribution {
   std::uint32_t tuner;
+  MergeMode mode;
+  int priority;
+  double number;                     // the literal, for numeric parameters
+  double weight;                     // blend
+  const Expression* expr = nullptr;  // computed setpoint
   const Setpoint* setpoint;
 };
 

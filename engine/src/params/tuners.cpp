@@ -234,7 +234,9 @@ void checkTuners(Reader& r) {
   const std::size_t n = r.params.size();
   std::vector<std::vector<Contribution>> per(n);
   for (std::uint32_t ti = 0; ti < tuners.size(); ++ti)
-    for (const auto& sp : tuners[ti].set) per[sp.param].push_back({ti, &sp});
+    for (const auto& sp : tuners[ti].set)
+      per[sp.param].push_back(
+          {ti, sp.mode, tuners[ti].priority, sp.number, sp.weight, sp.expr, &sp});
   r.data.begin.assign(n + 1, 0);
   for (std::size_t p = 0; p < n; ++p) {
     std::stable_sort(per[p].begin(), per[p].end(),

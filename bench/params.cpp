@@ -1,0 +1,131 @@
+// Parameter composition per robot per tick: 50 parameters, 10 active tuners (director flags
+// included). Baseline in the same run: composing the same 50 parameters with no tactics (the
+// default and role layers only). Every benchmark reports allocations per tick.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc/free behind new/delete below
+#include <libero/tactics.hpp>
+#include <libero/world_keys.hpp>
+
+#include "script/script_compiler.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <string>
+
+namespace {
+std::atomic<long> allocations{0};
+}  // namespace
+void* operator new(std::size_t n) {
+  ++allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+using namespace libero;
+
+constexpr int kParams = 50, kTuners = 10;
+const char* kModes[] = {"", "max", "min", "sum", "blend"};
+
+// 50 parameters; flag f<i> follows the bool entry on<i> (or a Lua condition); tuner T<i> has
+// priority i and sets `perTuner` parameters with every merge mode in turn.
+std::string tacticsText(int perTuner, bool lua) {
+  std::string y = "params:\n";
+  for (int p = 0; p < kParams; ++p)
+    y += "  p" + std::to_string(p) + ": {default: 1.0, min: -100, max: 100}\n";
+  if (perTuner <= 0) return y;  // the baseline: declarations only
+  y += "director:\n  flags:\n";
+  for (int i = 0; i < kTuners; ++i) {
+    std::string cond =
+        lua ? "\"on" + std::to_string(i) + " and ball_x > -10\"" : "on" + std::to_string(i);
+    y += "    f" + std::to_string(i) + ": {when: " + cond + "}\n";
+  }
+  y += "tuners:\n";
+  for (int i = 0; i < kTuners; ++i) {
+    y += "  - name: T" + std::to_string(i) + "\n    when: f" + std::to_string(i) +
+         "\n    priority: " + std::to_string(i) + "\n    set:\n";
+    for (int k = 0; k < perTuner; ++k) {
+      int p = (5 * i + k) % kParams;
+      const char* mode = kModes[(i + k) % 5];
+      std::string v = std::to_string(0.5 + 0.1 * k);
+      y += "      p" + std::to_string(p) + ": ";
+      if (!*mode)
+        y += v + "\n";
+      else if (std::string(mode) == "blend")
+        y += "{blend: " + v + ", weight: 0.5}\n";
+      else
+        y += "{" + std::string(mode) + ": " + v + "}\n";
+    }
+  }
+  return y;
+}
+
+struct Robot {
+  BlackboardSchema schema;
+  ParamTable table;
+  std::unique_ptr<Tactics> tactics;
+  std::unique_ptr<Blackboard> bb;
+  std::unique_ptr<ParameterComposer> composer;
+  Parameters values;
+  TickContext ctx;
+
+  // perTuner < 0: no tactics, only the 50 declared parameters.
+  bool setUp(int perTuner, bool lua, std::string& error) {
+    declareWorldKeys(schema);
+    for (int i = 0; i < kTuners; ++i)
+      schema.declare("on" + std::to_string(i), ValueType::Bool, Scope::World);
+    Diagnostics diag;
+    tactics = Tactics::parse(tacticsText(perTuner < 0 ? 0 : perTuner, lua), "bench.yaml", schema,
+                             table, diag);
+    if (!tactics) {
+      error = diag.str();
+      return false;
+    }
+    bb = std::make_unique<Blackboard>(schema);
+    for (int i = 0; i < kTuners; ++i) bb->set(schema.find("on" + std::to_string(i)), true);
+    bb->set(schema.find("ball_x"), 0.0);
+    composer = std::make_unique<ParameterComposer>(table, perTuner < 0 ? nullptr : tactics.get());
+    values = Parameters(table);
+    ctx.blackboard = bb.get();
+    ctx.params = &values;
+    composer->compose(ctx, values);
+    return true;
+  }
+};
+
+void run(benchmark::State& state, int perTuner, bool lua) {
+  Robot r;
+  std::string error;
+  if (!r.setUp(perTuner, lua, error)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  long before = allocations;
+  double t = 0;
+  for (auto _ : state) {
+    r.ctx.time = t += 0.01;
+    r.composer->compose(r.ctx, r.values);
+    benchmark::DoNotOptimize(r.values.value(0));
+  }
+  state.counters["allocs_per_tick"] = benchmark::Counter(static_cast<double>(allocations - before),
+                                                         benchmark::Counter::kAvgIterations);
+}
+
+void BM_Baseline_DefaultsOnly(benchmark::State& s) { run(s, -1, false); }
+void BM_Compose_10Tuners_10Setpoints(benchmark::State& s) { run(s, 10, false); }
+void BM_Compose_10Tuners_50Setpoints(benchmark::State& s) { run(s, 50, false); }
+void BM_Compose_LuaFlags_10Tuners_10Setpoints(benchmark::State& s) { run(s, 10, true); }
+
+BENCHMARK(BM_Baseline_DefaultsOnly);
+BENCHMARK(BM_Compose_10Tuners_10Setpoints);
+BENCHMARK(BM_Compose_10Tuners_50Setpoints);
+BENCHMARK(BM_Compose_LuaFlags_10Tuners_10Setpoints);
+
+}  // namespace
+
+BENCHMARK_MAIN();
