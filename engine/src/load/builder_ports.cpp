@@ -169,10 +169,13 @@ void Builder::compilePending() {
 std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs, const std::string& mainName) {
   addDocuments(docs);
   std::string main = mainName;
+  // Where the main behaviour was named, for the error when it does not exist.
+  SourceLocation mainWhere{docs.empty() ? std::string() : docs.front().path, 1, 1};
   if (main.empty()) {
     for (const auto& d : docs)
       if (!d.mainTree.empty()) {
         main = d.mainTree;
+        mainWhere = d.mainTreeWhere;
         break;
       }
   }
@@ -188,7 +191,7 @@ std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
   }
   const NodeDef* def = definition(main);
   if (!def) {
-    diag_.error({docs.empty() ? std::string() : docs.front().path, 1, 1}, "main behaviour '" + main + "' is not defined",
+    diag_.error(mainWhere, "main behaviour '" + main + "' is not defined",
                 didYouMean(main, definitionIds()));
     return nullptr;
   }

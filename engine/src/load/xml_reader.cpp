@@ -36,7 +36,12 @@ class XmlReader {
       return doc;
     }
     for (pugi::xml_attribute a = root.first_attribute(); a; a = a.next_attribute()) {
-      if (std::strcmp(a.name(), "main_tree_to_execute") == 0) {
+      if (std::strcmp(a.name(), "BTCPP_format") == 0) {
+        // The syntax's version, not the document's: checked, not kept (writeXml writes "4").
+        if (std::strcmp(a.value(), "4") != 0)
+          diag_.error(where(root, a), std::string("BTCPP_format \"") + a.value() + "\" is not supported",
+                      "Libero reads the BehaviorTree.CPP version 4 format");
+      } else if (std::strcmp(a.name(), "main_tree_to_execute") == 0) {
         doc.mainTree = a.value();
         doc.mainTreeWhere = where(root, a);
       } else {
