@@ -133,3 +133,41 @@ TEST_CASE("protecting a lead: min keeps the line back, blend halves toward a slo
   CHECK(rig.number("defender.line_x") == -3.5);          // min(-1.0 from the role, -3.5)
   CHECK(rig.number("walk.max_speed") == Approx(0.225));  // 0.25 + 0.5 * (0.2 - 0.25)
 }
+
+TEST_CASE("Lua: a computed setpoint follows the ball, and a flag's syntax error names its place",
+          "[params][lua]") {
+  if (!luaAvailable()) {
+    WARN("Lua scripts are not available in this build: skipped");
+    return;
+  }
+  BlackboardSchema schema;
+  ParamTable table;
+  Diagnostics diag;
+  declareWorldKeys(schema);
+  auto tactics = Tactics::parse(R"(params:
+  defender.line_x: {default: -2.5, min: -4.5, max: 4.5}
+tuners:
+  - name: Follow
+    set: {defender.line_x: "ball_x - 1.0"}
+)",
+                                "t.yaml", schema, table, diag);
+  INFO(diag.str());
+  REQUIRE(tactics);
+  Blackboard bb(schema);
+  Parameters values(table);
+  ParameterComposer composer(table, tactics.get());
+  TickContext ctx;
+  ctx.blackboard = &bb;
+  ctx.params = &values;
+  bb.set(schema.find("ball_x"), 2.0);
+  composer.compose(ctx, values);
+  CHECK(values.get<double>(table.find("defender.line_x")) == 1.0);
+  bb.set(schema.find("ball_x"), 9.0);
+  composer.compose(ctx, values);
+  CHECK(values.get<double>(table.find("defender.line_x")) == 4.5);  // clamped
+
+  Diagnostics bad;
+  CHECK_FALSE(Tactics::parse("director:\n  flags:\n    f: {when: \"score_diff <\"}\n", "bad.yaml",
+                             schema, table, bad));
+  CHECK_THAT(bad.str(), Catch::Contains("bad.yaml:3:15: error:"));
+}
