@@ -22,4 +22,5 @@ target_compile_definitions(libero_engine PRIVATE
 file(GLOB LIBERO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(libero ${LIBERO_CLI_SOURCES})
 target_include_directories(libero PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(libero PRIVATE LIBERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(libero PRIVATE libero::engine libero_warnings CLI11::CLI11 yaml-cpp::yaml-cpp ${OpenCV_LIBS})

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -138,9 +139,9 @@ const cv::Mat& FieldRenderer::frame(const FieldView& v, const std::vector<RobotL
     if (heat_.empty()) heat_ = {cv::Mat::zeros(gh, gw, CV_32F), cv::Mat::zeros(gh, gw, CV_32F)};
     for (const auto& rb : v.robots) {
       if (rb.penalized) continue;
-      int gx = static_cast<int>((rb.pose.x + v.fieldLength / 2) * kGridPerMetre);
-      int gy = static_cast<int>((v.fieldWidth / 2 - rb.pose.y) * kGridPerMetre);
-      if (gx >= 0 && gx < gw && gy >= 0 && gy < gh) heat_[rb.team & 1].at<float>(gy, gx) += 1.f;
+      int gx = std::clamp(static_cast<int>((rb.pose.x + v.fieldLength / 2) * kGridPerMetre), 0, gw - 1);
+      int gy = std::clamp(static_cast<int>((v.fieldWidth / 2 - rb.pose.y) * kGridPerMetre), 0, gh - 1);
+      heat_[rb.team & 1].at<float>(gy, gx) += 1.f;
     }
   }
   last_ = v;

@@ -5,6 +5,7 @@
 #include <libero/program.hpp>
 #include <libero/registry.hpp>
 #include <libero/roles.hpp>
+#include <libero/tactics.hpp>
 
 #include <functional>
 #include <map>
@@ -19,6 +20,7 @@ struct TeamRobot {
   int number = 1;
   std::string role;  // key into TeamDef::roles
   std::unique_ptr<Agent> agent;
+  std::unique_ptr<ParameterComposer> composer;  // director, tuners and the role's params
   WorldModel world;  // what it perceived this cycle
   std::string pendingRole;  // a swap requested for the next tick boundary
 };
@@ -46,6 +48,7 @@ class TeamRuntime {
 
   BlackboardSchema& schema() { return schema_; }
   ParamTable& params() { return params_; }
+  const Tactics* tactics() const { return tactics_.get(); }
   // Replaces a role's program (hot reload); robots playing it keep unchanged nodes' state.
   void replaceProgram(const std::string& role, std::shared_ptr<const Program> program);
 
@@ -53,8 +56,11 @@ class TeamRuntime {
   int side_;
   TeamDef def_;
   const Registry& registry_;
+  bool applyRoleParams(TeamRobot& robot, Diagnostics& diag);
+
   BlackboardSchema schema_;
   ParamTable params_;
+  std::unique_ptr<Tactics> tactics_;
   std::map<std::string, std::shared_ptr<const Program>> programs_;
   std::vector<TeamRobot> robots_;
 };

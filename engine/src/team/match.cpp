@@ -11,11 +11,25 @@ TeamRuntime::TeamRuntime(int side, TeamDef def, const Registry& registry)
 
 bool TeamRuntime::build(Diagnostics& diag, std::uint64_t matchSeed) {
   const std::size_t before = diag.size();
+  // Tactics first: their flags are blackboard keys and their params parameters the trees read.
+  if (!def_.tactics.empty()) {
+    tactics_ = Tactics::load(def_.tactics, schema_, params_, diag);
+    if (!tactics_) return false;
+  }
   std::map<std::string, std::shared_ptr<const Program>> built;
   for (const auto& [key, role] : def_.roles) {
     auto docs = readDocuments({role.behavior}, diag);
     if (diag.size() != before) continue;
     if (auto p = buildProgram(registry_, schema_, params_, docs, role.main, diag)) built[key] = p;
+  }
+  if (diag.size() != before) return false;
+  // Every role's params, also of roles no robot starts with, are checked now: a swap later
+  // cannot fail.
+  for (const auto& [key, role] : def_.roles) {
+    std::map<std::string, ParamText> values;
+    for (const auto& [name, setting] : role.params) values[name] = {setting.value, setting.where};
+    ParameterComposer check(params_, tactics_.get());
+    check.setRoleLayer(values, diag);
   }
   if (diag.size() != before) return false;
   programs_ = std::move(built);
@@ -27,9 +41,18 @@ bool TeamRuntime::build(Diagnostics& diag, std::uint64_t matchSeed) {
     robot.role = r.role;
     robot.agent = std::make_unique<Agent>(schema_, params_, seed + static_cast<std::uint64_t>(r.number));
     robot.agent->setProgram(programs_.at(r.role));
+    robot.composer = std::make_unique<ParameterComposer>(params_, tactics_.get());
+    robot.composer->attach(*robot.agent);
+    if (!applyRoleParams(robot, diag)) return false;
     robots_.push_back(std::move(robot));
   }
   return true;
+}
+
+bool TeamRuntime::applyRoleParams(TeamRobot& robot, Diagnostics& diag) {
+  std::map<std::string, ParamText> values;
+  for (const auto& [name, setting] : def_.roles.at(robot.role).params) values[name] = {setting.value, setting.where};
+  return robot.composer->setRoleLayer(values, diag);
 }
 
 TeamRobot* TeamRuntime::robot(int number) {
@@ -56,6 +79,8 @@ void TeamRuntime::applyPendingRoles() {
     if (r.pendingRole != r.role) {
       r.role = r.pendingRole;
       r.agent->setProgram(programs_.at(r.role));
+      Diagnostics ignored;  // role params were validated when the team was built
+      applyRoleParams(r, ignored);
     }
     r.pendingRole.clear();
   }
