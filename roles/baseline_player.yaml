@@ -1,0 +1,2 @@
+role: Player
+behavior: ../trees/baseline.xml

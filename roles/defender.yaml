@@ -1,0 +1,2 @@
+role: Defender
+behavior: ../trees/defender.xml

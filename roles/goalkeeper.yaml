@@ -1,0 +1,2 @@
+role: Goalkeeper
+behavior: ../trees/goalkeeper.xml

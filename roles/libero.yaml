@@ -1,0 +1,17 @@
+# The shipped team: a goalkeeper, two defenders and two strikers. Within each role the player
+# with the smallest time to the ball leads (LeadsAttack); the others position by utility.
+team: Libero
+roles:
+  goalkeeper: goalkeeper.yaml
+  defender: defender.yaml
+  striker: striker.yaml
+tactics: tactics.yaml
+assignment: fixed
+robots:
+  - {number: 1, role: goalkeeper}
+  - {number: 2, role: defender}
+  - {number: 3, role: striker}
+  - {number: 4, role: striker}
+  - {number: 5, role: defender}
+  - {number: 6, role: striker}
+  - {number: 7, role: defender}

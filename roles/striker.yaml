@@ -1,0 +1,2 @@
+role: Striker
+behavior: ../trees/striker.xml
