@@ -24,7 +24,7 @@ inline ParamSpec ballKnownAgeParam() {
                "a ball sighting younger than this counts as known");
 }
 inline ParamSpec ballReachParam() {
-  return param("ball.reach", 0.3, 0.2, 0.6, "m",
+  return param("ball.reach", 0.27, 0.2, 0.6, "m",
                "ball centre at most this far from the robot centre (and in front) can be kicked");
 }
 inline ParamSpec ballKickHalfWidthParam() {
