@@ -63,7 +63,14 @@ void BallFilter::update(double time, bool seen, const Vec2& z) {
   }
   // H picks the position: S = P[0:2,0:2] + R, K = P[:,0:2] S^-1.
   const double r = settings_.measurementStd * settings_.measurementStd;
-  const Eigen::Matrix2d s = p_.topLeftCorner<2, 2>() + r * Eigen::Matrix2d::Identity();
+  Eigen::Matrix2d s = p_.topLeftCorner<2, 2>() + r * Eigen::Matrix2d::Identity();
+  if (innovation.dot(s.inverse() * innovation) > settings_.manoeuvreGate) {
+    // The low process noise that makes a rolling ball's deceleration precise would make the
+    // filter follow a kick slowly: forget what it knew of the motion instead.
+    p_.block<2, 2>(2, 2) += kInitialVelocityVar * Eigen::Matrix2d::Identity();
+    p_.block<2, 2>(4, 4) += kInitialAccelerationVar * Eigen::Matrix2d::Identity();
+    s = p_.topLeftCorner<2, 2>() + r * Eigen::Matrix2d::Identity();
+  }
   const Eigen::Matrix<double, 6, 2> k = p_.leftCols<2>() * s.inverse();
   x_ += k * innovation;
   p_ -= k * p_.topRows<2>();

@@ -13,8 +13,11 @@ class BallFilter {
  public:
   struct Settings {
     double measurementStd = 0.05;  // m, std dev of one position measurement
-    double jerkNoise = 2.0;        // m/s^3, spectral density of the white-jerk process noise
-    double resetDistance = 1.0;    // m, a measurement this far from the prediction restarts it
+    double jerkNoise = 0.3;        // m/s^3, spectral density of the white-jerk process noise
+    // A measurement whose normalised innovation squared exceeds this (chi², 2 dof) means the
+    // motion changed (a kick, a contact): the velocity and acceleration are opened up again.
+    double manoeuvreGate = 16.0;
+    double resetDistance = 1.0;  // m, a measurement this far from the prediction restarts it
   };
   using State = Eigen::Matrix<double, 6, 1>;
   using Covariance = Eigen::Matrix<double, 6, 6>;

@@ -60,14 +60,13 @@ void registerDefenderPosition(Registry& r) {
   m.ports = {inputPort("ball", ValueType::Vec2, "the ball, field frame", std::string("{ball_pos}")),
              outputPort("target", ValueType::Pose2, "the pose the defender walks to",
                         std::string("{defender_target}"))};
-  m.params = {
-      param("defender.distance", 1.0, 0.2, 4.5, "m",
-            "distance from the ball toward the own goal when the ball is in the own half"),
-      param("defender.max_fraction", 0.6, 0.1, 1.0, "",
-            "at most this fraction of the ball-goal distance from the ball"),
-      param("defender.line_x", -2.0, -4.5, 4.5, "m",
-            "x of the defensive line held while the ball is in the opponent half"),
-      param("defender.y_scale", 0.5, 0.0, 1.0, "", "the line's y = this × ball y")};
+  m.params = {param("defender.distance", 1.0, 0.2, 4.5, "m",
+                    "distance from the ball toward the own goal when the ball is in the own half"),
+              param("defender.max_fraction", 0.6, 0.1, 1.0, "",
+                    "at most this fraction of the ball-goal distance from the ball"),
+              param("defender.line_x", -2.0, -4.5, 4.5, "m",
+                    "x of the defensive line held while the ball is in the opponent half"),
+              param("defender.y_scale", 0.5, 0.0, 1.0, "", "the line's y = this × ball y")};
   r.addSkill<DefenderPosition>(std::move(m));
 }
 

@@ -69,12 +69,12 @@ void registerGoalkeeperPosition(Registry& r) {
                        std::string("{ball_pos}")),
              outputPort("target", ValueType::Pose2, "the pose the keeper walks to",
                         std::string("{goalkeeper_target}"))};
-  m.params = {
-      param("goalkeeper.depth", 0.3, 0.0, 1.5, "m", "distance of the keeper's line from the goal line"),
-      param("goalkeeper.max_lateral", 0.6, 0.0, 2.0, "m",
-            "largest |y| the keeper moves to on its line"),
-      param("goalkeeper.prediction_time", 0.5, 0.0, 3.0, "s",
-            "how far ahead the ball filter predicts the ball")};
+  m.params = {param("goalkeeper.depth", 0.3, 0.0, 1.5, "m",
+                    "distance of the keeper's line from the goal line"),
+              param("goalkeeper.max_lateral", 0.6, 0.0, 2.0, "m",
+                    "largest |y| the keeper moves to on its line"),
+              param("goalkeeper.prediction_time", 0.5, 0.0, 3.0, "s",
+                    "how far ahead the ball filter predicts the ball")};
   r.addSkill<GoalkeeperPosition>(std::move(m));
 }
 

@@ -78,13 +78,13 @@ void registerSelectPassTarget(Registry& r) {
   m.description =
       "Chooses the teammate and spot to pass to by grid utility near each receiver; SUCCESS only "
       "if the best score reaches pass.min_utility";
-  m.ports = {
-      inputPort("ball", ValueType::Vec2, "the ball, field frame", std::string("{ball_pos}")),
-      outputPort("target", ValueType::Vec2, "where to pass (field frame)", std::string("{pass_target}")),
-      outputPort("receiver", ValueType::Int, "player number of the receiver",
-                 std::string("{pass_receiver}")),
-      outputPort("utility", ValueType::Double, "score of the chosen pass",
-                 std::string("{pass_utility}"))};
+  m.ports = {inputPort("ball", ValueType::Vec2, "the ball, field frame", std::string("{ball_pos}")),
+             outputPort("target", ValueType::Vec2, "where to pass (field frame)",
+                        std::string("{pass_target}")),
+             outputPort("receiver", ValueType::Int, "player number of the receiver",
+                        std::string("{pass_receiver}")),
+             outputPort("utility", ValueType::Double, "score of the chosen pass",
+                        std::string("{pass_utility}"))};
   m.params = utilityParamSpecs();
   m.params.push_back(param("pass.min_utility", 0.6, -10.0, 10.0, "",
                            "a pass is feasible only if its score reaches this"));

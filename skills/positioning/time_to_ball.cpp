@@ -22,7 +22,9 @@ class TimeToBall final : public SyncSkill {
     const Pose2& self = ctx.world->self;
     const Vec2 d = ball_.getOr(ctx, ctx.world->ballField) - self.position();
     const double turn =
-        d.squaredNorm() < 1e-12 ? 0.0 : std::abs(std::remainder(std::atan2(d.y(), d.x()) - self.theta, 2 * M_PI));
+        d.squaredNorm() < 1e-12
+            ? 0.0
+            : std::abs(std::remainder(std::atan2(d.y(), d.x()) - self.theta, 2 * M_PI));
     seconds_.set(ctx, d.norm() / speed_.get(ctx) + turn / turnSpeed_.get(ctx));
     return Status::Success;
   }

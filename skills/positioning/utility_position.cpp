@@ -55,9 +55,9 @@ void registerUtilityPosition(Registry& r) {
   m.description =
       "Walks to the field cell of highest utility (shooting reliability, open space, occlusion, "
       "safety) with hysteresis; faces the ball (RUNNING)";
-  m.ports = {inputPort("ball", ValueType::Vec2, "the ball, field frame", std::string("{ball_pos}")),
-             outputPort("target", ValueType::Vec2, "the chosen cell",
-                        std::string("{position_target}"))};
+  m.ports = {
+      inputPort("ball", ValueType::Vec2, "the ball, field frame", std::string("{ball_pos}")),
+      outputPort("target", ValueType::Vec2, "the chosen cell", std::string("{position_target}"))};
   m.params = utilityParamSpecs();
   m.params.push_back(param("positioning.hysteresis", 0.1, 0.0, 2.0, "",
                            "a new cell must beat the current target's utility by this much"));

@@ -56,14 +56,28 @@ TEST_CASE("BallFilter: the stop point of a ball rolling with friction is predict
           "[positioning][filter]") {
   const RollingBall ball;  // stops after 3.75 s and 2.81 m
   for (unsigned seed : {1u, 2u, 3u, 4u, 5u}) {
-    const BallFilter f = observe(ball, 1.0, 0.02, seed);
+    const BallFilter f = observe(ball, 2.0, 0.02, seed);  // it has rolled 2.2 m of 2.8 m
     const Vec2 predictedStop = f.predict(10.0);  // long after it stopped: clamped at the stop
     INFO("seed " << seed << " predicted " << predictedStop.transpose() << " true "
                  << ball.stopPoint().transpose());
     CHECK((predictedStop - ball.stopPoint()).norm() < 0.3);
     // And the position half a second ahead, while it still rolls.
-    CHECK((f.predict(0.5) - ball.at(1.5)).norm() < 0.1);
+    CHECK((f.predict(0.5) - ball.at(2.5)).norm() < 0.1);
   }
+}
+
+TEST_CASE("BallFilter: a kicked ball is followed within a few frames", "[positioning][filter]") {
+  BallFilter f;
+  const Vec2 dir(0.6, 0.8);
+  auto at = [&](double t) {  // lies still for 1 s, then kicked at 1.5 m/s, friction 0.4 m/s^2
+    const double tt = std::max(0.0, t - 1.0);
+    return Vec2(dir * (1.5 * tt - 0.2 * tt * tt));
+  };
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 0.02);
+  for (int k = 0; k <= 39; ++k) f.update(k / 30.0, true, at(k / 30.0) + Vec2(n(rng), n(rng)));
+  // 0.3 s after the kick, half a second ahead (what the goalkeeper asks for).
+  CHECK((f.predict(0.5) - at(1.3 + 0.5)).norm() < 0.2);
 }
 
 TEST_CASE("BallFilter: the prediction never rolls the ball back", "[positioning][filter]") {

@@ -10,10 +10,10 @@ void passScene(WorldModel& w) {
   w.number = 1;
   w.self = Pose2{-0.3, 0.0, 0.0};
   seeBall(w, Vec2(0.0, 0.0));
-  w.teammates = {robotAt(1, -0.3, 0.0, true),   // itself, as a team message may list it
-                 robotAt(2, 2.0, -1.5, true),   // forward and free
-                 robotAt(3, -1.5, 1.0, true),   // free but behind
-                 robotAt(4, 2.0, 1.5, true)};   // forward but marked
+  w.teammates = {robotAt(1, -0.3, 0.0, true),  // itself, as a team message may list it
+                 robotAt(2, 2.0, -1.5, true),  // forward and free
+                 robotAt(3, -1.5, 1.0, true),  // free but behind
+                 robotAt(4, 2.0, 1.5, true)};  // forward but marked
   w.opponents = {robotAt(1, 2.3, 1.6, false), robotAt(2, 1.8, 1.9, false),
                  robotAt(3, 1.0, 0.75, false)};  // the last one also stands in the lane to #4
 }

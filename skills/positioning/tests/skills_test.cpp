@@ -30,7 +30,8 @@ TEST_CASE("TimeToBall: distance over walk.max_speed plus the turn", "[positionin
   CHECK(rig.out<double>("time_to_ball") == Approx(3.0 + M_PI / 2));
 }
 
-TEST_CASE("The positioning plugin loads with every skill and its manifest", "[positioning][plugin]") {
+TEST_CASE("The positioning plugin loads with every skill and its manifest",
+          "[positioning][plugin]") {
   Registry registry;
   Diagnostics diag;
   PluginLoader loader;

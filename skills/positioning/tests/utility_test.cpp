@@ -33,9 +33,9 @@ TEST_CASE("Utility: an opponent on the lane from the ball occludes the cell",
   const WorldModel w = fieldWith({Vec2(1.0, 0.0)});
   FieldUtility u;
   u.prepare(w, Vec2(0, 0), {});
-  CHECK(u.occlusion(Vec2(2.0, 0.0)) > 0.9);  // right on the lane
-  CHECK(u.occlusion(Vec2(0.0, 2.0)) < 0.1);  // another direction
-  CHECK(u.occlusion(Vec2(0.5, 0.0)) == 0.0); // the opponent is behind the cell
+  CHECK(u.occlusion(Vec2(2.0, 0.0)) > 0.9);   // right on the lane
+  CHECK(u.occlusion(Vec2(0.0, 2.0)) < 0.1);   // another direction
+  CHECK(u.occlusion(Vec2(0.5, 0.0)) == 0.0);  // the opponent is behind the cell
 }
 
 TEST_CASE("Utility: shooting reliability is full within 3 m of the goal and falls beyond",
@@ -56,8 +56,7 @@ TEST_CASE("Utility: the own goal and the boundary are unsafe", "[positioning][ut
   CHECK(u.safety(Vec2(0.0, 2.95)) > u.safety(Vec2(0.0, 1.0)));
 }
 
-TEST_CASE("UtilityPosition: prefers open space away from the opponents",
-          "[positioning][utility]") {
+TEST_CASE("UtilityPosition: prefers open space away from the opponents", "[positioning][utility]") {
   Rig rig("<UtilityPosition/>");
   rig.world.opponents = {robotAt(1, 2.5, 1.0, false), robotAt(2, 3.0, 0.0, false),
                          robotAt(3, 2.5, -1.0, false)};
