@@ -33,10 +33,9 @@ TEST_CASE("SelectPassTarget: never passes to itself, a fallen or a long-unseen t
   passScene(rig.world);
   rig.world.teammates[1].fallen = true;
   rig.world.teammates[3].age = 5.0;  // #4 not heard of for 5 s
-  const Status s = rig.tick();
-  if (s == Status::Success) {
-    CHECK(rig.out<std::int64_t>("pass_receiver") == 3);
-  }
+  rig.setParam("pass.min_utility", -10.0);  // any feasible pass is accepted
+  REQUIRE(rig.tick() == Status::Success);
+  CHECK(rig.out<std::int64_t>("pass_receiver") == 3);  // the only one left
   // #1 (itself) is never chosen, even with everyone else gone.
   rig.world.teammates = {robotAt(1, 2.0, -1.5, true)};
   CHECK(rig.tick() == Status::Failure);
