@@ -20,7 +20,10 @@
         <Inverter>
           <LeadsAttack/>
         </Inverter>
-        <DefenderPosition/>
+        <Parallel success_count="-1" failure_count="1">
+          <DefenderPosition/>
+          <LookAtBall/>
+        </Parallel>
       </ReactiveSequence>
       <ReactiveSequence name="Clearing">
         <OpponentHasBall/>

@@ -25,7 +25,11 @@
           <ClearBall/>
         </Sequence>
       </ReactiveSequence>
-      <GoalkeeperPosition name="Hold"/>
+      <!-- Hold: keep cutting the angle while the head follows the ball. -->
+      <Parallel name="Hold" success_count="-1" failure_count="1">
+        <GoalkeeperPosition/>
+        <LookAtBall/>
+      </Parallel>
     </ReactiveFallback>
   </BehaviorTree>
 </root>

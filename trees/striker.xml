@@ -21,15 +21,19 @@
         <Inverter>
           <LeadsAttack/>
         </Inverter>
-        <UtilityPosition/>
+        <Parallel success_count="-1" failure_count="1">
+          <UtilityPosition/>
+          <LookAtBall/>
+        </Parallel>
       </ReactiveSequence>
       <ReactiveSequence name="PrecisionAttack">
         <InShootingRange/>
         <SubTree ID="Shoot"/>
       </ReactiveSequence>
+      <!-- Far from the goal: chase the ball and play it forward at once (a quick shot). -->
       <Sequence name="TacticalApproach">
         <ApproachBall target="4.5;0"/>
-        <Dribble target="4.5;0"/>
+        <Kick target="4.5;0"/>
       </Sequence>
     </ReactiveFallback>
   </BehaviorTree>

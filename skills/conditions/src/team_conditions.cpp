@@ -39,9 +39,18 @@ class LeadsAttack final : public SyncSkill {
     double best = std::numeric_limits<double>::infinity();
     int bestNumber = 0;
     for (const PerceivedRobot& t : w.teammates) {
-      if (t.number == w.number || t.fallen || t.timeToBall >= kUnknown) continue;
-      if (t.timeToBall < best || (t.timeToBall == best && t.number < bestNumber)) {
-        best = t.timeToBall;
+      if (t.number == w.number || t.fallen) continue;
+      // Without a team message, estimate the teammate's time from where it is perceived, so
+      // that the team still spreads out when messages are lost.
+      double theirs = t.timeToBall;
+      if (theirs >= kUnknown) {
+        if (!b.known) continue;
+        const Vec2 d = b.field - t.pose.position();
+        const double bearing = std::remainder(std::atan2(d.y(), d.x()) - t.pose.theta, 2 * M_PI);
+        theirs = d.norm() / std::max(speed_.get(ctx), 1e-3) + std::abs(bearing) / std::max(turn_.get(ctx), 1e-3);
+      }
+      if (theirs < best || (theirs == best && t.number < bestNumber)) {
+        best = theirs;
         bestNumber = t.number;
       }
     }
