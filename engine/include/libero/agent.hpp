@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <random>
+#include <vector>
 
 namespace libero {
 
@@ -30,6 +31,11 @@ class Agent {
   // compose parameters here.
   std::function<void(Agent&, TickContext&)> beforeTick;
 
+  // Parameter overrides (the control channel's `param`): applied after beforeTick on every
+  // tick, over whatever the director and tuners composed. Setting the same id again replaces it.
+  void setOverride(ParamId id, const Value& value);
+  void clearOverrides() { overrides_.clear(); }
+
   // One tick at platform time `time` (seconds). `world` may be null (pure blackboard tests).
   Status tick(double time, const WorldModel* world, TraceSink* trace = nullptr);
 
@@ -38,6 +44,8 @@ class Agent {
   Parameters& parameters() { return values_; }
   Behavior* root() { return root_.get(); }
   const std::shared_ptr<const Program>& program() const { return program_; }
+  // Older programs kept alive because leaves moved by a reload still point into them.
+  std::size_t retainedPrograms() const { return retained_.size(); }
   std::uint64_t cycle() const { return cycle_; }
   std::mt19937_64& rng() { return rng_; }
 
@@ -52,7 +60,9 @@ class Agent {
   MotionCommand motion_;
   std::mt19937_64 rng_;
   std::shared_ptr<const Program> program_;
+  std::vector<std::shared_ptr<const Program>> retained_;  // older programs moved leaves point into
   std::unique_ptr<Behavior> root_;
+  std::vector<std::pair<ParamId, Value>> overrides_;
   std::uint64_t cycle_ = 0;
   double lastTime_ = 0;
   bool started_ = false;

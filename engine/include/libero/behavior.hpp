@@ -41,6 +41,16 @@ class Behavior {
     return true;
   }
 
+  // Hot reload: exchanges this node's child `i` with `other`'s child `j` (a leaf whose state
+  // must survive a reload moves into the new instance this way). Both parents are told.
+  void swapChild(std::size_t i, Behavior& other, std::size_t j) {
+    Behavior& mine = *children_[i];
+    Behavior& theirs = *other.children_[j];
+    std::swap(children_[i], other.children_[j]);
+    onChildReplaced(mine, theirs);
+    other.onChildReplaced(theirs, mine);
+  }
+
   // Short text for traces and `libero tick` (a state machine's state, an arbitrator's
   // intention); empty for most nodes.
   virtual std::string detail() const { return {}; }
@@ -49,6 +59,11 @@ class Behavior {
   virtual Status onTick(TickContext& ctx) = 0;
   // Halt logic of this node; called by halt() while the status is still the old one.
   virtual void onHalt(TickContext& ctx) { haltChildren(ctx); }
+  // A child object was exchanged (swapChild): nodes that cache child pointers update them.
+  virtual void onChildReplaced(Behavior& before, Behavior& after) {
+    (void)before;
+    (void)after;
+  }
 
   // BT.CPP's haltChild: halt a RUNNING child, then reset it.
   static void haltChild(Behavior& child, TickContext& ctx) {

@@ -1,6 +1,8 @@
 #pragma once
 // A team of agents on a platform, and a match: the engine loop of DESIGN.md for every robot.
 #include <libero/agent.hpp>
+#include <libero/assignment.hpp>
+#include <libero/team_comms.hpp>
 #include <libero/platform.hpp>
 #include <libero/program.hpp>
 #include <libero/registry.hpp>
@@ -21,6 +23,14 @@ struct TeamRobot {
   std::unique_ptr<Agent> agent;
   WorldModel world;  // what it perceived this cycle
   std::string pendingRole;  // a swap requested for the next tick boundary
+  std::string initialRole;  // its role in the team file
+  // Team play (docs/team.md): its view of the teammates' messages, what it sends, the role
+  // assignment rule it runs after each tick, and what it says of its intention.
+  TeamInbox inbox;
+  TeamOutbox outbox;
+  std::unique_ptr<AssignmentRule> rule;
+  TeamIntention intention;
+  double timeToBall = 1e9;  // its estimate this cycle
 };
 
 // A team's programs (one per role, shared by every robot that plays it), its blackboard schema
@@ -44,6 +54,13 @@ class TeamRuntime {
   // Applies pending swaps. Called by the match between ticks.
   void applyPendingRoles();
 
+  // Team play around one robot's tick: `receive` decodes the cycle's team messages into its
+  // world (before the tick); `share` runs the assignment rule (a swap goes through
+  // requestRole) and sends its team message (after the tick).
+  void receive(TeamRobot& robot);
+  void share(Platform& platform, TeamRobot& robot);
+
+  const Registry& registry() const { return registry_; }
   BlackboardSchema& schema() { return schema_; }
   ParamTable& params() { return params_; }
   // Replaces a role's program (hot reload); robots playing it keep unchanged nodes' state.
@@ -57,6 +74,7 @@ class TeamRuntime {
   ParamTable params_;
   std::map<std::string, std::shared_ptr<const Program>> programs_;
   std::vector<TeamRobot> robots_;
+  std::vector<std::string> roleNames_;
 };
 
 // Runs teams on a platform, one cycle at a time: for each robot sense -> tick -> act, then one

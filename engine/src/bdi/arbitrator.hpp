@@ -78,6 +78,13 @@ class Arbitrator final : public Behavior {
 
   Status onTick(TickContext& ctx) override;
   void onHalt(TickContext& ctx) override;
+  // Hot reload moved a leaf child (engine/src/reload/adopt.cpp): re-point the cached options.
+  void onChildReplaced(Behavior& before, Behavior& after) override {
+    for (auto& o : options_) {
+      for (Behavior** p : {&o.body, &o.update, &o.invoke.node, &o.commit.node})
+        if (*p == &before) *p = &after;
+    }
+  }
 
   void prepare(TickContext& ctx);
   bool test(Condition& c, Option& o, bool commitment, TickContext& ctx);

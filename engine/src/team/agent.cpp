@@ -2,6 +2,8 @@
 
 #include "reload/adopt.hpp"
 
+#include <unordered_set>
+
 namespace libero {
 
 Agent::Agent(BlackboardSchema& schema, ParamTable& params, std::uint64_t seed)
@@ -34,6 +36,7 @@ void Agent::setProgram(std::shared_ptr<const Program> program) {
   blackboard_.resetScope(Scope::Subtree);
   values_.resize(params_);
   program_ = std::move(program);
+  retained_.clear();
   root_ = program_ ? program_->instantiate() : nullptr;
 }
 
@@ -44,11 +47,31 @@ std::size_t Agent::reloadProgram(std::shared_ptr<const Program> program) {
   std::size_t kept = 0;
   if (root_) {
     TickContext ctx = context(lastTime_, nullptr, nullptr);
-    kept = adoptUnchanged(*root_, *fresh, ctx);
+    kept = adoptUnchanged(*root_, *fresh, ctx).kept;
   }
+  if (program_) retained_.push_back(std::move(program_));
   program_ = std::move(program);
   root_ = std::move(fresh);
+  // Moved leaves point into the Program they were built from (their NodeInfo, hooks, scripts):
+  // keep every older Program that still owns a node of the running instance, drop the rest.
+  std::unordered_set<const NodeInfo*> live;
+  forEachNode(*root_, [&](const Behavior& b, int) { live.insert(&b.info()); });
+  std::erase_if(retained_, [&](const std::shared_ptr<const Program>& p) {
+    for (const NodeInfo* n : p->nodes())
+      if (live.count(n)) return false;
+    return true;
+  });
   return kept;
+}
+
+void Agent::setOverride(ParamId id, const Value& value) {
+  values_.resize(params_);
+  for (auto& o : overrides_)
+    if (o.first == id) {
+      o.second = value;
+      return;
+    }
+  overrides_.emplace_back(id, value);
 }
 
 Status Agent::tick(double time, const WorldModel* world, TraceSink* trace) {
@@ -56,6 +79,7 @@ Status Agent::tick(double time, const WorldModel* world, TraceSink* trace) {
   TickContext ctx = context(time, world, trace);
   if (world) writeWorld(blackboard_, world_, *world);
   if (beforeTick) beforeTick(*this, ctx);
+  for (const auto& [id, v] : overrides_) values_.set(id, v);
   motion_.clear();
   Status s = Status::Idle;
   if (root_) {

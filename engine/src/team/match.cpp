@@ -2,6 +2,8 @@
 #include <libero/match.hpp>
 #include <libero/world_keys.hpp>
 
+#include <cstdlib>
+
 namespace libero {
 
 TeamRuntime::TeamRuntime(int side, TeamDef def, const Registry& registry)
@@ -20,14 +22,29 @@ bool TeamRuntime::build(Diagnostics& diag, std::uint64_t matchSeed) {
   if (diag.size() != before) return false;
   programs_ = std::move(built);
   robots_.clear();
+  roleNames_ = roleNames(def_);
+  double silentTimeout = 2.0;
+  if (auto it = def_.assignmentOptions.find("silent_timeout"); it != def_.assignmentOptions.end()) {
+    char* end = nullptr;
+    silentTimeout = std::strtod(it->second.c_str(), &end);
+    if (end == it->second.c_str() || *end || silentTimeout <= 0)
+      diag.error(def_.assignmentWhere, "assignment option 'silent_timeout' expects seconds > 0, got '" + it->second + "'");
+  }
   const std::uint64_t seed = matchSeed * 1000003u + 7919u * static_cast<std::uint64_t>(side_ + 1);
   for (const auto& r : def_.robots) {
     TeamRobot robot;
     robot.number = r.number;
     robot.role = r.role;
+    robot.initialRole = r.role;
+    robot.inbox.silentTimeout = silentTimeout;
+    robot.rule = makeAssignmentRule(def_, r.number, diag);
     robot.agent = std::make_unique<Agent>(schema_, params_, seed + static_cast<std::uint64_t>(r.number));
     robot.agent->setProgram(programs_.at(r.role));
     robots_.push_back(std::move(robot));
+  }
+  if (diag.size() != before) {
+    robots_.clear();
+    return false;
   }
   return true;
 }
@@ -75,8 +92,10 @@ void Match::cycle(TraceSink* trace) {
     for (auto& robot : team->robots()) {
       Platform::RobotId id{team->side(), robot.number};
       platform_.sense(id, robot.world);
+      team->receive(robot);
       robot.agent->tick(robot.world.time, &robot.world, trace);
       platform_.act(id, robot.agent->command());
+      team->share(platform_, robot);
       if (afterTick) afterTick(*team, robot);
     }
   }

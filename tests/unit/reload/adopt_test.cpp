@@ -1,0 +1,108 @@
+// The matching rule of hot reload (docs/reload.md) on an Agent: unchanged nodes keep their
+// state, a running unchanged skill keeps running without a new onStart, changed ones restart.
+#include <libero/agent.hpp>
+
+#include "support/fixtures.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace libero;
+using namespace libero::test;
+
+namespace {
+
+std::shared_ptr<const Program> build(Fixture& f, const std::string& xml) {
+  Diagnostics diag;
+  Document doc = readXml(xml, "reload.xml", diag);
+  auto p = buildProgram(f.registry, f.schema, f.params, {doc}, "", diag);
+  INFO(diag.str());
+  REQUIRE(p);
+  return p;
+}
+
+const char* kBefore = R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><Act name="A"/><Act name="B"/></Sequence></BehaviorTree></root>)";
+
+}  // namespace
+
+TEST_CASE("reload: a running unchanged skill keeps running; onStart is not called again",
+          "[reload]") {
+  Fixture f;
+  f.script("A", {Status::Success});
+  f.script("B", {Status::Running});
+  Agent agent(f.schema, f.params, 1);
+  agent.setProgram(build(f, kBefore));
+  agent.tick(0.0, nullptr);
+  agent.tick(0.1, nullptr);
+  REQUIRE(f.journal.str() == "start:A start:B run:B");
+  // Edit: a third skill after B; A and B and the Sequence's own definition are unchanged.
+  auto next = build(f, R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><Act name="A"/><Act name="B"/><Act name="C"/></Sequence></BehaviorTree></root>)");
+  std::size_t kept = agent.reloadProgram(next);
+  CHECK(kept >= 2);
+  f.journal.events.clear();
+  agent.tick(0.2, nullptr);
+  CHECK(f.journal.str() == "run:B");  // the same object, still running
+  f.script("B", {Status::Success});
+  agent.tick(0.3, nullptr);
+  CHECK(f.journal.str() == "run:B run:B start:C");
+}
+
+TEST_CASE("reload: a changed running skill is halted and starts fresh", "[reload]") {
+  Fixture f;
+  f.script("A", {Status::Success});
+  f.script("B", {Status::Running});
+  Agent agent(f.schema, f.params, 1);
+  agent.setProgram(build(f, kBefore));
+  agent.tick(0.0, nullptr);
+  f.journal.events.clear();
+  // B's own definition changes (a port value): it is not the same node any more.
+  agent.reloadProgram(build(f, R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><Act name="A"/><Act name="B" value="7"/></Sequence></BehaviorTree></root>)"));
+  CHECK(f.journal.str() == "halt:B");
+  f.journal.events.clear();
+  agent.tick(0.1, nullptr);
+  CHECK(f.journal.str() == "start:B");  // the Sequence kept its index: A is not run again
+}
+
+TEST_CASE("reload: the old program stays alive while a moved skill points into it", "[reload]") {
+  Fixture f;
+  f.script("B", {Status::Running});
+  Agent agent(f.schema, f.params, 1);
+  std::weak_ptr<const Program> first;
+  {
+    auto p = build(f, kBefore);
+    first = p;
+    agent.setProgram(p);
+  }
+  agent.tick(0.0, nullptr);
+  agent.reloadProgram(build(f, R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><Act name="A"/><Act name="B"/><Act name="C"/></Sequence></BehaviorTree></root>)"));
+  CHECK_FALSE(first.expired());
+  CHECK(agent.retainedPrograms() == 1);
+  // A reload that changes every leaf moves none: nothing points into the first program any more.
+  agent.reloadProgram(build(f, R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><Act name="A" value="1"/><Act name="B" value="1"/></Sequence></BehaviorTree></root>)"));
+  CHECK(first.expired());
+  CHECK(agent.retainedPrograms() == 0);
+  agent.tick(0.1, nullptr);
+}
+
+TEST_CASE("reload: a leaf moved under an arbitrator or a reactive parent keeps ticking correctly",
+          "[reload]") {
+  Fixture f;
+  f.script("C", {Status::Success});
+  f.script("B", {Status::Running});
+  const char* xml = R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <ReactiveSequence><Check name="C"/><Act name="B"/></ReactiveSequence></BehaviorTree></root>)";
+  Agent agent(f.schema, f.params, 1);
+  agent.setProgram(build(f, xml));
+  agent.tick(0.0, nullptr);
+  agent.reloadProgram(build(f, xml));
+  f.journal.events.clear();
+  agent.tick(0.1, nullptr);
+  CHECK(f.journal.str() == "check:C run:B");
+  f.script("C", {Status::Failure});
+  agent.tick(0.2, nullptr);
+  CHECK(f.journal.str() == "check:C run:B check:C halt:B");
+}

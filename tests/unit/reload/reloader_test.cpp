@@ -1,0 +1,154 @@
+// Reloader: edited files are rebuilt between ticks; a broken edit keeps the old program and
+// reports every error with file:line:col; roles sharing a file are swapped together or not at all.
+#include <libero/match.hpp>
+#include <libero/reloader.hpp>
+
+#include "support/fixtures.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace libero;
+using namespace libero::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Files {
+  fs::path dir =
+      fs::temp_directory_path() / ("libero-reload-" + std::to_string(::getpid()) + "-" +
+                                   std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+  Files() { fs::create_directories(dir); }
+  ~Files() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  // Writes and moves the file time forward so that the change is seen even within one tick
+  // of the file system clock.
+  std::string write(const std::string& name, const std::string& text) {
+    auto p = dir / name;
+    bool existed = fs::exists(p);
+    auto t = existed ? fs::last_write_time(p) : fs::file_time_type::clock::now();
+    std::ofstream(p) << text;
+    if (existed) fs::last_write_time(p, t + std::chrono::seconds(1));
+    return p.string();
+  }
+};
+
+const char* kTree = R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><Act name="A"/><Act name="B"/></Sequence></BehaviorTree></root>)";
+
+struct Team {
+  Fixture f;
+  Files files;
+  std::unique_ptr<TeamRuntime> team;
+  Team(int robots) {
+    TeamDef def;
+    def.name = "T";
+    std::string shared = files.write("shared.xml", kTree);
+    for (const char* key : {"striker", "supporter"}) {
+      RoleDef r;
+      r.name = key;
+      r.behavior = shared;
+      def.roles[key] = r;
+    }
+    for (int n = 1; n <= robots; ++n)
+      def.robots.push_back({n, n % 2 ? "striker" : "supporter", {}});
+    team = std::make_unique<TeamRuntime>(0, def, f.registry);
+    Diagnostics diag;
+    REQUIRE(team->build(diag));
+  }
+  void tick(double t) {
+    for (auto& r : team->robots()) r.agent->tick(t, nullptr);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("reloader: an edit with a syntax error keeps the old program and reports file:line:col",
+          "[reload]") {
+  Team t(2);
+  Reloader reloader({t.team.get()});
+  auto before = t.team->program("striker");
+  t.files.write(
+      "shared.xml",
+      "<root main_tree_to_execute=\"M\">\n  <BehaviorTree ID=\"M\">\n    <Sequence>\n</root>");
+  std::ostringstream log;
+  CHECK_FALSE(reloader.check(log));
+  CHECK(t.team->program("striker") == before);
+  CHECK(t.team->program("supporter") == t.team->program("supporter"));
+  CHECK(reloader.stats().rejected == 1);
+  INFO(log.str());
+  CHECK(log.str().find("kept the running program") != std::string::npos);
+  CHECK(log.str().find("shared.xml:") != std::string::npos);
+  CHECK(reloader.lastErrors().size() >= 1);
+  // Not rebuilt again until the next edit.
+  std::ostringstream quiet;
+  CHECK_FALSE(reloader.check(quiet));
+  CHECK(quiet.str().empty());
+}
+
+TEST_CASE("reloader: an unknown node is reported with did-you-mean and nothing is swapped",
+          "[reload]") {
+  Team t(2);
+  Reloader reloader({t.team.get()});
+  auto striker = t.team->program("striker");
+  auto supporter = t.team->program("supporter");
+  t.files.write("shared.xml", R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><Act name="A"/><Atc name="B"/></Sequence></BehaviorTree></root>)");
+  std::ostringstream log;
+  CHECK_FALSE(reloader.check(log));
+  CHECK(t.team->program("striker") == striker);  // both roles use the file: both or none
+  CHECK(t.team->program("supporter") == supporter);
+  CHECK(log.str().find("shared.xml:2:") != std::string::npos);
+  CHECK(log.str().find("Act") != std::string::npos);
+}
+
+TEST_CASE(
+    "reloader: a valid edit swaps every role using the file, keeping unchanged running skills",
+    "[reload]") {
+  Team t(2);
+  t.f.script("A", {Status::Success});
+  t.f.script("B", {Status::Running});
+  t.tick(0);
+  Reloader reloader({t.team.get()});
+  t.f.journal.events.clear();
+  t.files.write("shared.xml", R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><Act name="A"/><Act name="B"/><Act name="C"/></Sequence></BehaviorTree></root>)");
+  std::ostringstream log;
+  CHECK(reloader.check(log));
+  INFO(log.str());
+  CHECK(t.team->program("striker")->nodes().size() == 5);
+  CHECK(t.team->program("supporter")->nodes().size() == 5);
+  for (auto& r : t.team->robots()) CHECK(r.agent->program() == t.team->program(r.role));
+  t.tick(0.1);
+  CHECK(t.f.journal.str() == "run:B run:B");  // both robots' B kept running, no start
+  CHECK(reloader.stats().reloads == 1);
+  CHECK(reloader.stats().lastBuildSeconds > 0);
+}
+
+TEST_CASE("reloader: poll checks the files at most once per interval", "[reload]") {
+  Team t(1);
+  Reloader reloader({t.team.get()});
+  reloader.interval = 60;
+  t.files.write(
+      "shared.xml",
+      R"(<root main_tree_to_execute="M"><BehaviorTree ID="M"><Act name="A"/></BehaviorTree></root>)");
+  std::ostringstream log;
+  CHECK_FALSE(reloader.poll(log));  // too early
+  reloader.interval = 0;
+  CHECK(reloader.poll(log));
+}
+
+TEST_CASE("reloader: reloadAll rebuilds every role (the control channel's reload)", "[reload]") {
+  Team t(1);
+  Reloader reloader({t.team.get()});
+  auto before = t.team->program("striker");
+  std::string message;
+  CHECK(reloader.reloadAll(message));
+  CHECK(message.rfind("reloaded striker, supporter", 0) == 0);
+  CHECK(t.team->program("striker") != before);
+}
