@@ -41,6 +41,12 @@ struct Game {
     REQUIRE(team->build(diag));
     match = std::make_unique<Match>(*platform, std::vector<TeamRuntime*>{team.get()});
   }
+  // Robots only perceive the ball in front of them: tests that need every robot to see it
+  // place them facing it.
+  void place(const std::vector<Pose2>& poses) {
+    for (std::size_t i = 0; i < poses.size(); ++i)
+      platform->sim.placeRobot(0, static_cast<int>(i), poses[i]);
+  }
   int count(const std::string& role) {
     int n = 0;
     for (auto& r : team->robots()) n += r.role == role;
@@ -124,24 +130,32 @@ TEST_CASE("fixed: roles never change", "[team][assignment][sim2d]") {
 
 TEST_CASE("captain: the goalkeeper sends the fastest robot to chase and the others to areas",
           "[team][assignment][sim2d]") {
-  Game g("captain", 0.0, {"goalkeeper", "defender", "defender", "supporter"},
+  Game g("captain", 0.0, {"goalkeeper", "defender", "defender", "supporter", "supporter"},
          {{"attacker", "supporter"}, {"chaser", "striker"}});
-  g.platform->sim.placeBall(
-      {2.5, 0.5});  // opponent half: 2 attackers (after the chaser) 1 defender
-  for (int cycle = 0; cycle < 120; ++cycle) g.match->cycle();
+  // Opponent half: the chaser, then two attackers and one defender.
+  g.platform->sim.placeBall({2.5, 0.5});
+  g.place({{-4, 0, 0}, {0, 1, 0}, {0, -1, 0}, {1.5, 0, 0}, {-1, 0, 0}});
+  for (int cycle = 0; cycle < 20; ++cycle) g.match->cycle();
   CHECK(g.team->robots()[0].role == "goalkeeper");
   CHECK(g.count("striker") == 1);
+  CHECK(g.team->robots()[3].role == "striker");  // the closest
   CHECK(g.count("supporter") == 2);
-  g.platform->sim.placeBall({-2.5, 0.5});  // own half: one attacker, two defenders
-  for (int cycle = 0; cycle < 120; ++cycle) g.match->cycle();
+  CHECK(g.count("defender") == 1);
+  // Own half: the chaser, then two defenders and one attacker.
+  g.platform->sim.placeBall({-2.5, 0.5});
+  g.place({{-4, 0, 0}, {-1, 1, M_PI}, {-1, -1, M_PI}, {0, 0, M_PI}, {-1.5, 0, M_PI}});
+  for (int cycle = 0; cycle < 20; ++cycle) g.match->cycle();
+  CHECK(g.team->robots()[4].role == "striker");
   CHECK(g.count("striker") == 1);
-  CHECK(g.count("defender") >= 1);
+  CHECK(g.count("defender") == 2);
+  CHECK(g.count("supporter") == 1);
 }
 
 TEST_CASE("captain: without the captain's messages every robot keeps its role",
           "[team][assignment][sim2d]") {
   Game g("captain", 1.0, {"goalkeeper", "defender", "supporter"}, {{"attacker", "supporter"}});
   g.platform->sim.placeBall({2.5, 0.5});
+  g.place({{-4, 0, 0}, {0, 1, 0}, {1.5, 0, 0}});
   for (int cycle = 0; cycle < 150; ++cycle) g.match->cycle();
   CHECK(g.team->robots()[1].role == "defender");
   CHECK(g.team->robots()[2].role == "supporter");
@@ -153,10 +167,12 @@ TEST_CASE("zones: a robot chases only while the ball is in its chase area",
       "zones", 0.0, {"defender", "supporter"},
       {{"zone.1.chase", "-4.5 -3 0 3"}, {"zone.2.chase", "0 -3 4.5 3"}, {"zone.1.home", "-3 0"}});
   g.platform->sim.placeBall({-2, 1});
-  for (int cycle = 0; cycle < 30; ++cycle) g.match->cycle();
+  g.place({{-1, 0, M_PI}, {1, 0, M_PI}});
+  for (int cycle = 0; cycle < 10; ++cycle) g.match->cycle();
   CHECK(g.team->robots()[0].role == "striker");
   CHECK(g.team->robots()[1].role == "supporter");
   g.platform->sim.placeBall({2, 1});
+  g.place({{-1, 0, 0}, {1, 0, 0}});
   for (int cycle = 0; cycle < 30; ++cycle) g.match->cycle();
   CHECK(g.team->robots()[0].role == "defender");
   CHECK(g.team->robots()[1].role == "striker");
