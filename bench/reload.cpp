@@ -15,18 +15,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A tree of ~1,000 nodes: 100 sequences of 9 AlwaysSuccess leaves under one Sequence... with
-// a counter attribute in one leaf so that edits change exactly one node.
+// A tree of ~1,000 nodes: 110 sequences of 8 AlwaysSuccess leaves under a ReactiveSequence
+// (every node ticks every cycle), ending in a Sleep whose attribute each edit changes: an edit
+// changes exactly one node.
 std::string tree(int edit) {
   std::ostringstream x;
-  x << "<root main_tree_to_execute=\"M\"><BehaviorTree ID=\"M\"><Sequence name=\"top\">\n";
+  x << "<root main_tree_to_execute=\"M\"><BehaviorTree ID=\"M\"><ReactiveSequence name=\"top\">\n";
   for (int i = 0; i < 110; ++i) {
     x << "<Sequence name=\"s" << i << "\">";
     for (int k = 0; k < 8; ++k) x << "<AlwaysSuccess name=\"l" << i << "_" << k << "\"/>";
     x << "</Sequence>\n";
   }
   x << "<Sleep name=\"edit\" msec=\"" << 1000 + edit << "\"/>";
-  x << "</Sequence></BehaviorTree></root>\n";
+  x << "</ReactiveSequence></BehaviorTree></root>\n";
   return x.str();
 }
 
