@@ -1,6 +1,8 @@
 # The runtime library: one shared library that plugins and embedding programs link against.
 # Each src/ folder is one part of the map in docs/ (core, tree, fsm, bdi, load, ...).
 file(GLOB_RECURSE LIBERO_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# The scenario runner's sim2d physics links the simulator, which the engine must not depend on.
+list(FILTER LIBERO_ENGINE_SOURCES EXCLUDE REGEX "src/testing/sim2d_physics\\.cpp$")
 add_library(libero_engine SHARED ${LIBERO_ENGINE_SOURCES})
 add_library(libero::engine ALIAS libero_engine)
 set_target_properties(libero_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME libero VERSION ${PROJECT_VERSION} SOVERSION 0)
@@ -18,8 +20,13 @@ target_compile_definitions(libero_engine PRIVATE
   LIBERO_DEFAULT_PLUGIN_DIR="${LIBERO_PLUGIN_DIR}"
   LIBERO_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/libero/plugins")
 
+# sim2d physics for scenarios (`physics: sim2d`, docs/scenarios.md): for `libero test` and tests.
+add_library(libero_scenario_sim2d STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/testing/sim2d_physics.cpp)
+target_include_directories(libero_scenario_sim2d PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(libero_scenario_sim2d PUBLIC libero::engine PRIVATE libero_sim2d_core libero_warnings)
+
 # The `libero` command.
 file(GLOB LIBERO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(libero ${LIBERO_CLI_SOURCES})
 target_include_directories(libero PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(libero PRIVATE libero::engine libero_warnings CLI11::CLI11 yaml-cpp::yaml-cpp ${OpenCV_LIBS})
+target_link_libraries(libero PRIVATE libero::engine libero_scenario_sim2d libero_warnings CLI11::CLI11 yaml-cpp::yaml-cpp ${OpenCV_LIBS})
