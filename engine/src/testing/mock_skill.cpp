@@ -143,22 +143,10 @@ Registry makeMockRegistry(const Registry& base, const std::vector<std::shared_pt
     if (!m->pattern.empty()) byPath.push_back(m);
     else byName.emplace(m->skill, m);
   }
-  Registry out;
+  std::vector<NodeKind> kinds;
   for (const auto& [id, kind] : base.kinds()) {
-    NodeKind k = kind;
-    const bool leaf = k.manifest.category == NodeCategory::Action || k.manifest.category == NodeCategory::Condition;
-    NodeFactory inner = k.factory;
-    if (auto it = byName.find(id); it != byName.end()) inner = mockFactory(it->second);
-    if (leaf && !byPath.empty()) {
-      k.factory = [inner, byPath](NodeConfig& c) -> std::unique_ptr<Behavior> {
-        for (const auto& m : byPath)
-          if (globMatch(m->pattern, c.info().path)) return std::make_unique<MockSkill>(c, m);
-        return inner(c);
-      };
-    } else {
-      k.factory = inner;
-    }
-    out.add(std::move(k));
+    kinds.push_back(kind);
+    if (auto it = byName.find(id); it != byName.end()) kinds.back().factory = mockFactory(it->second);
   }
   for (const auto& [name, m] : byName) {
     if (base.find(name)) continue;
@@ -166,13 +154,27 @@ Registry makeMockRegistry(const Registry& base, const std::vector<std::shared_pt
     bool used = false;
     for (const auto& doc : documents)
       for (const auto& def : doc.definitions) collectAttributes(def, name, attributes, used);
-    NodeManifest manifest;
-    manifest.id = name;
-    manifest.category = m->category;
-    manifest.plugin = "scenario mock";
-    manifest.description = "mock of a skill no plugin provides";
-    for (const auto& a : attributes) manifest.ports.push_back(inputPort(a, ValueType::Any, {}, std::string()));
-    out.add(std::move(manifest), mockFactory(m));
+    NodeKind k;
+    k.manifest.id = name;
+    k.manifest.category = m->category;
+    k.manifest.plugin = "scenario mock";
+    k.manifest.description = "mock of a skill no plugin provides";
+    for (const auto& a : attributes) k.manifest.ports.push_back(inputPort(a, ValueType::Any, {}, std::string()));
+    k.factory = mockFactory(m);
+    kinds.push_back(std::move(k));
+  }
+  Registry out;
+  for (auto& k : kinds) {
+    const bool leaf = k.manifest.category == NodeCategory::Action || k.manifest.category == NodeCategory::Condition;
+    if (leaf && !byPath.empty()) {
+      NodeFactory inner = k.factory;
+      k.factory = [inner, byPath](NodeConfig& c) -> std::unique_ptr<Behavior> {
+        for (const auto& m : byPath)
+          if (globMatch(m->pattern, c.info().path)) return std::make_unique<MockSkill>(c, m);
+        return inner(c);
+      };
+    }
+    out.add(std::move(k));
   }
   return out;
 }

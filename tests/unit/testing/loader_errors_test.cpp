@@ -1,0 +1,114 @@
+// Every class of scenario load error: reported before anything runs, with file:line:col.
+#include <catch2/catch.hpp>
+
+#include "unit/testing/scenario_support.hpp"
+
+using namespace libero;
+using namespace libero::testing;
+
+namespace {
+// The first diagnostic as "file:line:col: error: message (hint)", file name only.
+std::string firstError(const std::string& text) {
+  Diagnostics diag;
+  auto s = support::parse(text, diag);
+  REQUIRE_FALSE(s);
+  REQUIRE_FALSE(diag.empty());
+  std::string e = diag.items().front().str();
+  auto slash = e.rfind('/', e.find(':'));
+  return slash == std::string::npos ? e : e.substr(slash + 1);
+}
+}  // namespace
+
+TEST_CASE("malformed YAML is reported at its 1-based line and column", "[scenario][errors]") {
+  auto e = firstError("scenario: x\nrun: {behavior: a.xml\n");
+  CHECK(e.rfind("test.yaml:3:", 0) == 0);
+  CHECK(e.find("malformed YAML") != std::string::npos);
+}
+
+TEST_CASE("an unknown top-level key is an error with did-you-mean", "[scenario][errors]") {
+  auto e = firstError(support::striker("{ball: [1, 0]}", "  - {status: running}\n", "expct: []\n"));
+  CHECK(e.rfind("test.yaml:4:1: error: unknown key 'expct' in a scenario", 0) == 0);
+  CHECK(e.find("did you mean 'expect'?") != std::string::npos);
+}
+
+TEST_CASE("an unknown key inside an expectation names the expectation keys", "[scenario][errors]") {
+  auto e = firstError(support::striker("{ball: [1, 0]}", "  - {eventually: {within: 1, activ: \"*/Shoot\"}}\n"));
+  CHECK(e.find("unknown key 'activ' in an expectation") != std::string::npos);
+  CHECK(e.find("did you mean 'active'?") != std::string::npos);
+  CHECK(e.find("test.yaml:13:") == 0);
+}
+
+TEST_CASE("an active path pattern that matches no node is an error", "[scenario][errors]") {
+  auto e = firstError(support::striker("{ball: [1, 0]}", "  - {at: 0.5, active: \"*/PrecisionAtack\"}\n"));
+  CHECK(e.rfind("test.yaml:13:23: error: no node of StrikerMini matches '*/PrecisionAtack'", 0) == 0);
+  CHECK(e.find("did you mean 'PrecisionAttack'?") != std::string::npos);
+}
+
+TEST_CASE("a state machine or state that does not exist is an error", "[scenario][errors]") {
+  const std::string head = "scenario: t\nrun: {behavior: ../../trees/nao2012_goalie.xml}\nexpect:\n";
+  const std::string mocks =
+      "mocks:\n  - {skill: IsPenalized}\n  - {skill: HasFallen}\n  - {skill: AwayFromGoalPosition}\n"
+      "  - {skill: Stand}\n  - {skill: LookAround}\n  - {skill: GoToGoalPosition}\n  - {skill: TrackBall}\n"
+      "  - {skill: GetUp}\n";
+  auto e = firstError(head + "  - {at_end: {state: {machine: Goalie, is: goodPosition}}}\n" + mocks);
+  CHECK(e.rfind("test.yaml:4:44: error: state machine 'Goalie' has no state 'goodPosition'", 0) == 0);
+  CHECK(e.find("did you mean 'goodPos'?") != std::string::npos);
+  e = firstError(head + "  - {at_end: {state: {machine: Keeper, is: goodPos}}}\n" + mocks);
+  CHECK(e.find("no state machine 'Keeper'") != std::string::npos);
+}
+
+TEST_CASE("an arbitrator option that does not exist is an error", "[scenario][errors]") {
+  auto e = firstError(
+      "scenario: t\nrun: {behavior: ../../trees/attacker_strategy.xml}\nmocks:\n"
+      "  - {skill: HasBall, result: [FAILURE]}\n  - {skill: BallSeen, result: [FAILURE]}\n"
+      "  - {skill: GoodPassingPosition, result: [FAILURE]}\n  - {skill: DribbleAlongTouchline}\n"
+      "  - {skill: TurnToMiddle}\n  - {skill: Kick}\n  - {skill: ApproachBall}\n  - {skill: Patrol}\n"
+      "expect:\n  - {at_end: {intention: {arbitrator: AttackerStrategy, is: Patroll}}}\n");
+  CHECK(e.find("test.yaml:13:") == 0);
+  CHECK(e.find("arbitrator 'AttackerStrategy' has no option 'Patroll' (did you mean 'Patrol'?)") != std::string::npos);
+}
+
+TEST_CASE("a path mock that matches no skill is an error", "[scenario][errors]") {
+  auto text = support::striker("{ball: [1, 0]}", "  - {status: running}\n");
+  text.replace(text.find("mocks:\n") + 7, 0, "  - {path: \"*/Nowhere/*\", result: [SUCCESS]}\n");
+  auto e = firstError(text);
+  CHECK(e.rfind("test.yaml:7:12: error: no skill's node path matches '*/Nowhere/*'", 0) == 0);
+}
+
+TEST_CASE("a name mock for a skill the behaviour does not use is an error", "[scenario][errors]") {
+  auto text = support::striker("{ball: [1, 0]}", "  - {status: running}\n");
+  text.replace(text.find("mocks:\n") + 7, 0, "  - {skill: Dribble, result: [SUCCESS]}\n");
+  auto e = firstError(text);
+  CHECK(e.rfind("test.yaml:7:13: error: no node 'Dribble' in what runs", 0) == 0);
+}
+
+TEST_CASE("a skill the behaviour uses without a plugin or mock is the builder's unknown node", "[scenario][errors]") {
+  auto e = firstError("scenario: t\nrun: {behavior: trees/striker_mini.xml}\nexpect:\n  - {status: running}\n");
+  CHECK(e.find("striker_mini.xml:") == 0);
+  CHECK(e.find("unknown node 'BallInRange'") != std::string::npos);
+}
+
+TEST_CASE("an unknown parameter, flag or mock name in an expectation is an error", "[scenario][errors]") {
+  auto e = firstError(support::striker("{ball: [1, 0]}", "  - {at_end: {param: {name: walk.speed, is: 1}}}\n"));
+  CHECK(e.find("no parameter 'walk.speed'") != std::string::npos);
+  e = firstError(support::striker("{ball: [1, 0]}", "  - {mock: Kik, called: 1}\n"));
+  CHECK(e.find("no mock 'Kik' in this scenario (did you mean 'Kick'?)") != std::string::npos);
+  e = firstError(support::striker("{ball: [1, 0]}", "  - {status: running}\n", "flags: {isDesperate: true}\n"));
+  CHECK(e.find("flag 'isDesperate' needs a tactics file") != std::string::npos);
+}
+
+TEST_CASE("a wrong value type names what was expected", "[scenario][errors]") {
+  auto e = firstError(support::striker("{ball: [1]}", "  - {status: running}\n"));
+  CHECK(e.find("ball must be [x, y] in metres") != std::string::npos);
+  e = firstError(support::striker("{ball: [1, 0]}", "  - {mock: Kick, called: \"about 3\"}\n"));
+  CHECK(e.find("'called' must be a count") != std::string::npos);
+  e = firstError(support::striker("{ball: [1, 0]}", "  - {never: {motion: sprint}}\n"));
+  CHECK(e.find("unknown motion 'sprint'") != std::string::npos);
+}
+
+TEST_CASE("a Lua mock expression with an unknown name is an error", "[scenario][errors][lua]") {
+  auto text = support::striker("{ball: [1, 0]}", "  - {status: running}\n");
+  text.replace(text.find("result: \"ball_seen"), 18, "result: \"bal_seen");
+  auto e = firstError(text);
+  CHECK(e.find("unknown name 'bal_seen' in mock expression (did you mean 'ball_seen'?)") != std::string::npos);
+}
