@@ -6,7 +6,7 @@ rate: 10
 world:
   ball: [1.0, -2.6]
 script:
-  - {at: 0.0, set: {has_ball: true}}
+  - {tick: 0, set: {has_ball: true, good_pass: false}}
   - {at: 1.5, set: {good_pass: true}}
   - {at: 1.7, set: {good_pass: false}}
 mocks:

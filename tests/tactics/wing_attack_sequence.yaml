@@ -9,6 +9,7 @@ duration: 7
 world:
   self: [0.0, -2.5, 0.0]
 script:
+  - {tick: 0, set: {has_ball: false, good_pass: false}}
   - {at: 1.0, set: {ball: [1.0, -2.6]}}
   - {at: 2.0, set: {has_ball: true}}
   - {at: 4.0, set: {good_pass: true}}

@@ -39,7 +39,8 @@ class MockSkill final : public Behavior {
     Blackboard& bb = ctx.bb();
     bb.set(spec_->stateTimeSlot, ctx.time - started_);
     bb.set(spec_->ticksSlot, static_cast<double>(ticks_));
-    bb.set(spec_->callsSlot, static_cast<double>(spec_->log ? spec_->log->size() : 0));
+    // Calls before this one (record() has already added this call).
+    bb.set(spec_->callsSlot, static_cast<double>(spec_->log && !spec_->log->empty() ? spec_->log->size() - 1 : 0));
     for (const auto& [port, slot] : exposed_) {
       const PortBinding& b = ports_[port];
       const Value& v = b.slot == kNoSlot ? b.literal : bb.value(b.slot);

@@ -182,6 +182,9 @@ bool buildScenario(ScenarioData& d, const Registry* base, Diagnostics& diag) {
   // and arbitrators the expectations name.
   auto instance = d.program->instantiate();
   for (const auto& m : d.mocks) {
+    // A name mock counts nodes of its kind even where a path mock took them over.
+    if (!m->skill.empty())
+      for (const NodeInfo* n : d.program->nodes()) m->instances += n->id == m->skill;
     if (m->instances == 0)
       diag.error(m->where, m->pattern.empty() ? "no node '" + m->skill + "' in what runs: the mock replaces nothing"
                                               : "no skill's node path matches '" + m->pattern + "'",

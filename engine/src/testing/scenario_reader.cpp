@@ -376,6 +376,8 @@ bool readScenario(const std::string& source, const std::string& path, ScenarioDa
   }
   if (!root["expect"]) diag.error({path, 1, 1}, "missing 'expect:' (a scenario without expectations tests nothing)");
   else readExpectations(root["expect"], path, d, diag);
+  if (!d.physics.empty() && root["rate"])
+    diag.error(at(path, root["rate"]), "a physics runs at its own rate; rate is for the scripted world");
   if (!d.physics.empty() && !d.script.empty())
     diag.error(at(path, root["script"]), "a scenario has either scripted changes or physics, not both");
   return diag.size() == before;

@@ -10,7 +10,7 @@
         </RetryUntilSuccessful>
         <Shoot name="Shoot"/>
       </Fallback>
-      <SetBlackboard output_key="play_done" value="yes"/>
+      <SetBlackboard output_key="{play_done}" value="yes"/>
     </Sequence>
   </BehaviorTree>
 </root>
