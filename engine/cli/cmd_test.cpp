@@ -11,7 +11,8 @@
 namespace libero::cli {
 namespace {
 
-int test(const std::vector<std::string>& paths, const std::string& junit, bool coverage, bool verbose) {
+int test(const std::vector<std::string>& paths, const std::string& junit, bool coverage,
+         bool verbose) {
   testing::registerSim2dPhysics();
   Diagnostics missing;
   auto files = testing::findScenarioFiles(paths, missing);
@@ -36,8 +37,8 @@ int test(const std::vector<std::string>& paths, const std::string& junit, bool c
   }
   if (coverage) {
     auto unreached = total.unreached();
-    std::cout << "coverage: " << total.items.size() - unreached.size() << " of " << total.items.size()
-              << " nodes, states and options reached\n";
+    std::cout << "coverage: " << total.items.size() - unreached.size() << " of "
+              << total.items.size() << " nodes, states and options reached\n";
     for (const auto& u : unreached) std::cout << "  not reached: " << u << "\n";
   }
   if (!junit.empty()) {
@@ -53,17 +54,19 @@ int test(const std::vector<std::string>& paths, const std::string& junit, bool c
 }
 
 const CommandRegistration reg{
-    {"test", "Run tactic scenarios (YAML) and check their expectations",
-     [](CLI::App& sub) {
+    {"test", "Run tactic scenarios (YAML) and check their expectations", [](CLI::App& sub) {
        struct Opts {
          std::vector<std::string> paths;
          std::string junit;
          bool coverage = false, verbose = false;
        };
        auto o = std::make_shared<Opts>();
-       sub.add_option("paths", o->paths, "scenario files or folders (searched recursively for *.yaml)")->required();
+       sub.add_option("paths", o->paths,
+                      "scenario files or folders (searched recursively for *.yaml)")
+           ->required();
        sub.add_option("--junit", o->junit, "also write the results as JUnit XML to FILE");
-       sub.add_flag("--coverage", o->coverage, "list the nodes, states and options no scenario reached");
+       sub.add_flag("--coverage", o->coverage,
+                    "list the nodes, states and options no scenario reached");
        sub.add_flag("-v,--verbose", o->verbose, "print passing scenarios too");
        return [o] { return test(o->paths, o->junit, o->coverage, o->verbose); };
      }}};

@@ -13,7 +13,7 @@ mocks:
   - {skill: BallCloserThan, kind: condition, result: "ball_seen and ball_distance < distance and 'success' or 'failure'"}
   - {skill: Stand, result: [RUNNING], motion: stand}
   - {skill: LookAround, result: [RUNNING]}
-  - {skill: WalkToBall, result: [RUNNING], motion: {walk_to: ball}}
+  - {skill: WalkToBall, result: "ball_distance < 0.25 and 'success' or 'running'", motion: {walk_to: ball}}
   - {skill: Kick, result: [RUNNING, RUNNING, SUCCESS], motion: {kick: goal}}
   - {skill: GetUp, result: [RUNNING, RUNNING, RUNNING, SUCCESS]}
 duration: 4

@@ -7,7 +7,7 @@ script:
 mocks:
   - {skill: Pass, result: "calls < 2 and 'failure' or 'success'"}
   - {skill: Shoot, result: [SUCCESS]}
-ticks: 5
+ticks: 3
 expect:
   - {mock: Pass, called: 3, with: {receiver: 2, target: "1;2"}}
   - {mock: Shoot, called: 0}

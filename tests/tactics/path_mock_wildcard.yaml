@@ -5,7 +5,7 @@ world:
   self: [0.0, 0.0, 0.0]
   ball: [2.0, 0.0]
 mocks:
-  - {path: "*/Chase/*", result: [RUNNING]}
+  - {path: "*/Chase/Approach*", result: [RUNNING]}
   - {skill: BallInRange, kind: condition, result: [FAILURE]}
   - {skill: BallSeen, kind: condition, result: [SUCCESS]}
   - {skill: Kick, result: [SUCCESS]}
@@ -14,5 +14,5 @@ mocks:
 ticks: 10
 expect:
   - {always: {active: "*/Chase/ApproachBall"}}
-  - {mock: "*/Chase/*", called: 10}
+  - {mock: "*/Chase/Approach*", called: 10}
   - {mock: ApproachBall, called: 0}

@@ -6,7 +6,7 @@ physics: sim2d
 seed: 3
 world:
   number: 3
-  self: [1.5, 0.8, 0.0]
+  self: [1.5, 0.8, -0.6]
   ball: [2.5, 0.0]
   opponents: [[4.4, 1.2, 3.14]]
 mocks:

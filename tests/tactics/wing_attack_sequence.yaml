@@ -13,7 +13,7 @@ script:
   - {at: 1.0, set: {ball: [1.0, -2.6]}}
   - {at: 2.0, set: {has_ball: true}}
   - {at: 4.0, set: {good_pass: true}}
-  - {at: 4.5, set: {has_ball: false, good_pass: false, ball_seen: false}}
+  - {at: 4.2, set: {has_ball: false, good_pass: false, ball_seen: false}}
 mocks:
   - {skill: HasBall, kind: condition, result: "has_ball and 'success' or 'failure'"}
   - {skill: BallSeen, kind: condition, result: "ball_seen and 'success' or 'failure'"}
@@ -29,7 +29,7 @@ expect:
   - {at: 2.5, intention: {arbitrator: AttackerStrategy, is: WingAttack}}
   - {at: 2.5, active: "*/DribbleAlongTouchline"}
   - {eventually: {after: 2.5, within: 3.5, active: "*/TurnToMiddle"}}
-  - {eventually: {after: 3.5, within: 4.4, active: "*/WingAttack/*/Kick"}}
+  - {eventually: {after: 3.5, within: 4.4, active: "AttackerStrategy/WingAttack/*Kick"}}
   - {at: 5.0, intention: {arbitrator: AttackerStrategy, is: Patrol}}
   - {mock: Kick, called: 3}
   - {mock: DribbleAlongTouchline, called: ">= 10"}

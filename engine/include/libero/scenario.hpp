@@ -124,7 +124,8 @@ class Scenario {
 ScenarioResult runScenarioFile(const std::string& path, const ScenarioOptions& options = {});
 // The scenario files under the paths: files as given, folders searched recursively for
 // *.yaml / *.yml, sorted. Missing paths go to diag.
-std::vector<std::string> findScenarioFiles(const std::vector<std::string>& paths, Diagnostics& diag);
+std::vector<std::string> findScenarioFiles(const std::vector<std::string>& paths,
+                                           Diagnostics& diag);
 // JUnit XML: one <testsuite> with a <testcase> per result; failures and load errors as <failure>.
 void writeJUnit(const std::vector<ScenarioResult>& results, std::ostream& out);
 

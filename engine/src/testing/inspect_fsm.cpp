@@ -31,7 +31,8 @@ int stateIndexIn(const Behavior& machine, std::uint64_t cycle) {
 std::vector<std::string> stateKeys(const Behavior& machine) {
   std::vector<std::string> out;
   if (const Option* o = asOption(machine))
-    for (const auto& s : o->spec().states) out.push_back(s.where.str() + " state " + s.name + " of " + machine.info().id);
+    for (const auto& s : o->spec().states)
+      out.push_back(s.where.str() + " state " + s.name + " of " + machine.info().id);
   return out;
 }
 

@@ -19,7 +19,8 @@ class MockSkill final : public Behavior {
   MockSkill(const NodeConfig& config, std::shared_ptr<MockSpec> spec)
       : Behavior(config.info()), spec_(std::move(spec)) {
     for (const auto& p : config.manifest().ports)
-      if (const PortBinding* b = config.binding(p.name); b && p.direction != PortDirection::Output) ports_.push_back(*b);
+      if (const PortBinding* b = config.binding(p.name); b && p.direction != PortDirection::Output)
+        ports_.push_back(*b);
     ++spec_->instances;
     for (const auto& [name, slot] : spec_->portSlots)
       for (std::size_t i = 0; i < ports_.size(); ++i)
@@ -35,12 +36,14 @@ class MockSkill final : public Behavior {
     ++ticks_;
     record(ctx);
     command(ctx);
-    if (!spec_->script) return spec_->results[std::min<std::size_t>(ticks_ - 1, spec_->results.size() - 1)];
+    if (!spec_->script)
+      return spec_->results[std::min<std::size_t>(ticks_ - 1, spec_->results.size() - 1)];
     Blackboard& bb = ctx.bb();
     bb.set(spec_->stateTimeSlot, ctx.time - started_);
     bb.set(spec_->ticksSlot, static_cast<double>(ticks_));
     // Calls before this one (record() has already added this call).
-    bb.set(spec_->callsSlot, static_cast<double>(spec_->log && !spec_->log->empty() ? spec_->log->size() - 1 : 0));
+    bb.set(spec_->callsSlot,
+           static_cast<double>(spec_->log && !spec_->log->empty() ? spec_->log->size() - 1 : 0));
     for (const auto& [port, slot] : exposed_) {
       const PortBinding& b = ports_[port];
       const Value& v = b.slot == kNoSlot ? b.literal : bb.value(b.slot);
@@ -62,8 +65,9 @@ class MockSkill final : public Behavior {
     if (r && (*r == "success" || *r == "SUCCESS")) return Status::Success;
     if (r && (*r == "failure" || *r == "FAILURE")) return Status::Failure;
     if (r && (*r == "running" || *r == "RUNNING")) return Status::Running;
-    reportError(ctx, &info(), "mock '" + spec_->label + "' returned '" + (r ? *r : std::string("nil")) +
-                                  "', not 'success', 'failure' or 'running'");
+    reportError(ctx, &info(),
+                "mock '" + spec_->label + "' returned '" + (r ? *r : std::string("nil")) +
+                    "', not 'success', 'failure' or 'running'");
     return Status::Failure;
   }
 
@@ -84,14 +88,16 @@ class MockSkill final : public Behavior {
           // Behind the ball, facing the opponent goal.
           const Vec2 goal = w->opponentGoal();
           const double aim = std::atan2(goal.y() - w->ballField.y(), goal.x() - w->ballField.x());
-          c.walkTo({w->ballField.x() - 0.2 * std::cos(aim), w->ballField.y() - 0.2 * std::sin(aim), aim});
+          c.walkTo({w->ballField.x() - 0.3 * std::cos(aim), w->ballField.y() - 0.3 * std::sin(aim),
+                    aim});
         }
         break;
       case M::KickGoal:
       case M::KickOwnGoal:
         if (w) {
           const Vec2 goal = m.motion == M::KickGoal ? w->opponentGoal() : w->ownGoal();
-          c.kick(std::atan2(goal.y() - w->ballField.y(), goal.x() - w->ballField.x()), m.kickStrength);
+          c.kick(std::atan2(goal.y() - w->ballField.y(), goal.x() - w->ballField.x()),
+                 m.kickStrength);
         }
         break;
       case M::KickAngle: c.kick(m.motionPose.theta, m.kickStrength); break;
@@ -106,7 +112,8 @@ class MockSkill final : public Behavior {
     call.path = info().path;
     for (const auto& b : ports_) {
       const Value& v = b.slot == kNoSlot ? b.literal : ctx.bb().value(b.slot);
-      call.inputs[b.name] = std::holds_alternative<std::monostate>(v) ? std::string("(unset)") : formatValue(v);
+      call.inputs[b.name] =
+          std::holds_alternative<std::monostate>(v) ? std::string("(unset)") : formatValue(v);
     }
     spec_->log->push_back(std::move(call));
   }
@@ -119,17 +126,22 @@ class MockSkill final : public Behavior {
 };
 
 NodeFactory mockFactory(std::shared_ptr<MockSpec> spec) {
-  return [spec](NodeConfig& c) -> std::unique_ptr<Behavior> { return std::make_unique<MockSkill>(c, spec); };
+  return [spec](NodeConfig& c) -> std::unique_ptr<Behavior> {
+    return std::make_unique<MockSkill>(c, spec);
+  };
 }
 
 // The attribute names written on every element that names `id` (compact `<Kick/>` or
 // `<Action ID="Kick"/>`), for the manifest of a skill no plugin provides.
-void collectAttributes(const NodeDef& def, const std::string& id, std::set<std::string>& out, bool& used) {
+void collectAttributes(const NodeDef& def, const std::string& id, std::set<std::string>& out,
+                       bool& used) {
   const AttributeDef* idAttr = def.attribute("ID");
-  if (def.tag == id || ((def.tag == "Action" || def.tag == "Condition") && idAttr && idAttr->value == id)) {
+  if (def.tag == id ||
+      ((def.tag == "Action" || def.tag == "Condition") && idAttr && idAttr->value == id)) {
     used = true;
     for (const auto& a : def.attributes)
-      if (a.name != "ID" && a.name != "name" && !a.name.empty() && a.name[0] != '_') out.insert(a.name);
+      if (a.name != "ID" && a.name != "name" && !a.name.empty() && a.name[0] != '_')
+        out.insert(a.name);
   }
   for (const auto& c : def.children) collectAttributes(c, id, out, used);
 }
@@ -141,13 +153,16 @@ Registry makeMockRegistry(const Registry& base, const std::vector<std::shared_pt
   std::vector<std::shared_ptr<MockSpec>> byPath;
   std::map<std::string, std::shared_ptr<MockSpec>> byName;
   for (const auto& m : mocks) {
-    if (!m->pattern.empty()) byPath.push_back(m);
-    else byName.emplace(m->skill, m);
+    if (!m->pattern.empty())
+      byPath.push_back(m);
+    else
+      byName.emplace(m->skill, m);
   }
   std::vector<NodeKind> kinds;
   for (const auto& [id, kind] : base.kinds()) {
     kinds.push_back(kind);
-    if (auto it = byName.find(id); it != byName.end()) kinds.back().factory = mockFactory(it->second);
+    if (auto it = byName.find(id); it != byName.end())
+      kinds.back().factory = mockFactory(it->second);
   }
   for (const auto& [name, m] : byName) {
     if (base.find(name)) continue;
@@ -160,13 +175,15 @@ Registry makeMockRegistry(const Registry& base, const std::vector<std::shared_pt
     k.manifest.category = m->category;
     k.manifest.plugin = "scenario mock";
     k.manifest.description = "mock of a skill no plugin provides";
-    for (const auto& a : attributes) k.manifest.ports.push_back(inputPort(a, ValueType::Any, {}, std::string()));
+    for (const auto& a : attributes)
+      k.manifest.ports.push_back(inputPort(a, ValueType::Any, {}, std::string()));
     k.factory = mockFactory(m);
     kinds.push_back(std::move(k));
   }
   Registry out;
   for (auto& k : kinds) {
-    const bool leaf = k.manifest.category == NodeCategory::Action || k.manifest.category == NodeCategory::Condition;
+    const bool leaf = k.manifest.category == NodeCategory::Action ||
+                      k.manifest.category == NodeCategory::Condition;
     if (leaf && !byPath.empty()) {
       NodeFactory inner = k.factory;
       k.factory = [inner, byPath](NodeConfig& c) -> std::unique_ptr<Behavior> {

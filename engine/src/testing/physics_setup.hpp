@@ -25,7 +25,8 @@ struct WorldPatch {
   std::optional<int> half;
   bool empty() const {
     return !self && !ball && !ballVelocity && !ballSeen && !teammates && !opponents && !gameState &&
-           !scoreOwn && !scoreOpponent && !timeLeft && !penalized && !fallen && !kickoffOwn && !half;
+           !scoreOwn && !scoreOpponent && !timeLeft && !penalized && !fallen && !kickoffOwn &&
+           !half;
   }
 };
 

@@ -26,10 +26,12 @@ std::set<std::uint32_t> matchNodes(const Program& program, const std::string& pa
   std::set<std::uint32_t> out;
   for (const NodeInfo* n : program.nodes()) {
     const std::string& p = n->path;
-    bool hit = hasWildcard(pattern) ? globMatch(pattern, p)
-                                    : p == pattern || (p.size() > pattern.size() &&
-                                                       p.compare(p.size() - pattern.size(), pattern.size(), pattern) == 0 &&
-                                                       p[p.size() - pattern.size() - 1] == '/');
+    bool hit =
+        hasWildcard(pattern)
+            ? globMatch(pattern, p)
+            : p == pattern || (p.size() > pattern.size() &&
+                               p.compare(p.size() - pattern.size(), pattern.size(), pattern) == 0 &&
+                               p[p.size() - pattern.size() - 1] == '/');
     if (hit) out.insert(n->index);
   }
   return out;
@@ -38,9 +40,11 @@ std::set<std::uint32_t> matchNodes(const Program& program, const std::string& pa
 std::string nodeHint(const Program& program, const std::string& pattern) {
   std::vector<std::string> names;
   for (const NodeInfo* n : program.nodes()) names.push_back(n->name), names.push_back(n->path);
-  std::string leaf = pattern.substr(pattern.find_last_of("/*") == std::string::npos ? 0 : pattern.find_last_of("/*") + 1);
+  std::string leaf = pattern.substr(
+      pattern.find_last_of("/*") == std::string::npos ? 0 : pattern.find_last_of("/*") + 1);
   std::string hint = didYouMean(leaf.empty() ? pattern : leaf, names);
-  if (hint.empty() && !program.nodes().empty()) hint = "node paths look like '" + program.nodes().back()->path + "'";
+  if (hint.empty() && !program.nodes().empty())
+    hint = "node paths look like '" + program.nodes().back()->path + "'";
   return hint;
 }
 
@@ -52,7 +56,9 @@ class ActiveProbe final : public Probe {
       : pattern_(std::move(pattern)), negate_(negate), where_(std::move(where)) {}
   void resolve(const ScenarioData& d, const Behavior&, Diagnostics& diag) override {
     nodes_ = matchNodes(*d.program, pattern_);
-    if (nodes_.empty()) diag.error(where_, "no node of " + d.program->mainId() + " matches '" + pattern_ + "'", nodeHint(*d.program, pattern_));
+    if (nodes_.empty())
+      diag.error(where_, "no node of " + d.program->mainId() + " matches '" + pattern_ + "'",
+                 nodeHint(*d.program, pattern_));
   }
   bool holds(const Observation& o) const override {
     bool found = false;
@@ -60,7 +66,9 @@ class ActiveProbe final : public Probe {
       if (nodes_.count(b->info().index)) found = true;
     return found != negate_;
   }
-  std::string expected() const override { return std::string(negate_ ? "not active: " : "active: ") + pattern_; }
+  std::string expected() const override {
+    return std::string(negate_ ? "not active: " : "active: ") + pattern_;
+  }
   std::string actual(const Observation& o) const override {
     std::string path = o.agent->root() ? describeActive(*o.agent->root()) : std::string();
     return "active path: " + (path.empty() ? std::string("-") : path);
@@ -90,7 +98,8 @@ std::set<std::uint32_t> findKind(const Behavior& instance, Kind kind, const std:
   forEachNode(instance, [&](const Behavior& b, int) {
     if (!kind(b)) return;
     const NodeInfo& i = b.info();
-    if (i.id == name || i.name == name || (hasWildcard(name) ? globMatch(name, i.path) : i.path == name))
+    if (i.id == name || i.name == name ||
+        (hasWildcard(name) ? globMatch(name, i.path) : i.path == name))
       out.insert(i.index);
   });
   return out;
@@ -108,19 +117,25 @@ std::vector<std::string> kindNames(const Behavior& instance, Kind kind) {
 
 class StateProbe final : public Probe {
  public:
-  StateProbe(std::string machine, std::string state, SourceLocation where, SourceLocation stateWhere)
-      : machine_(std::move(machine)), state_(std::move(state)), where_(std::move(where)), stateWhere_(std::move(stateWhere)) {}
+  StateProbe(std::string machine, std::string state, SourceLocation where,
+             SourceLocation stateWhere)
+      : machine_(std::move(machine)),
+        state_(std::move(state)),
+        where_(std::move(where)),
+        stateWhere_(std::move(stateWhere)) {}
   void resolve(const ScenarioData&, const Behavior& instance, Diagnostics& diag) override {
     indices_ = findKind(instance, isStateMachine, machine_);
     if (indices_.empty()) {
-      diag.error(where_, "no state machine '" + machine_ + "' in what runs", didYouMean(machine_, kindNames(instance, isStateMachine)));
+      diag.error(where_, "no state machine '" + machine_ + "' in what runs",
+                 didYouMean(machine_, kindNames(instance, isStateMachine)));
       return;
     }
     std::vector<std::string> states;
     for (const Behavior* o : collect(instance, indices_))
       for (auto& s : stateNames(*o)) states.push_back(std::move(s));
     if (std::find(states.begin(), states.end(), state_) == states.end())
-      diag.error(stateWhere_, "state machine '" + machine_ + "' has no state '" + state_ + "'", didYouMean(state_, states));
+      diag.error(stateWhere_, "state machine '" + machine_ + "' has no state '" + state_ + "'",
+                 didYouMean(state_, states));
   }
   void bind(const Behavior& root) override { options_ = collect(root, indices_); }
   bool holds(const Observation& o) const override {
@@ -147,19 +162,25 @@ class StateProbe final : public Probe {
 
 class IntentionProbe final : public Probe {
  public:
-  IntentionProbe(std::string arbitrator, std::string option, SourceLocation where, SourceLocation optionWhere)
-      : arbitrator_(std::move(arbitrator)), option_(std::move(option)), where_(std::move(where)), optionWhere_(std::move(optionWhere)) {}
+  IntentionProbe(std::string arbitrator, std::string option, SourceLocation where,
+                 SourceLocation optionWhere)
+      : arbitrator_(std::move(arbitrator)),
+        option_(std::move(option)),
+        where_(std::move(where)),
+        optionWhere_(std::move(optionWhere)) {}
   void resolve(const ScenarioData&, const Behavior& instance, Diagnostics& diag) override {
     indices_ = findKind(instance, isArbitrator, arbitrator_);
     if (indices_.empty()) {
-      diag.error(where_, "no arbitrator '" + arbitrator_ + "' in what runs", didYouMean(arbitrator_, kindNames(instance, isArbitrator)));
+      diag.error(where_, "no arbitrator '" + arbitrator_ + "' in what runs",
+                 didYouMean(arbitrator_, kindNames(instance, isArbitrator)));
       return;
     }
     std::vector<std::string> options{"none"};
     for (const Behavior* a : collect(instance, indices_))
       for (auto& opt : optionNames(*a)) options.push_back(std::move(opt));
     if (std::find(options.begin(), options.end(), option_) == options.end())
-      diag.error(optionWhere_, "arbitrator '" + arbitrator_ + "' has no option '" + option_ + "'", didYouMean(option_, options));
+      diag.error(optionWhere_, "arbitrator '" + arbitrator_ + "' has no option '" + option_ + "'",
+                 didYouMean(option_, options));
   }
   void bind(const Behavior& root) override { arbitrators_ = collect(root, indices_); }
   bool holds(const Observation&) const override {
@@ -188,12 +209,16 @@ std::string describeCommand(const MotionCommand& c) {
     case MotionCommand::Body::None: return "no body command";
     case MotionCommand::Body::Velocity:
       if (c.velocity.norm() < 1e-9 && std::abs(c.turnRate) < 1e-9) return "stand (zero velocity)";
-      return "walk (velocity " + fmt(c.velocity.x()) + ", " + fmt(c.velocity.y()) + " m/s, turn " + fmt(c.turnRate) + " rad/s)";
+      return "walk (velocity " + fmt(c.velocity.x()) + ", " + fmt(c.velocity.y()) + " m/s, turn " +
+             fmt(c.turnRate) + " rad/s)";
     case MotionCommand::Body::WalkTo:
-      return "walk to (" + fmt(c.walkTarget.x) + ", " + fmt(c.walkTarget.y) + ", " + fmt(c.walkTarget.theta) + ")";
+      return "walk to (" + fmt(c.walkTarget.x) + ", " + fmt(c.walkTarget.y) + ", " +
+             fmt(c.walkTarget.theta) + ")";
     case MotionCommand::Body::Kick:
-      return "kick toward " + fmt(c.kickDirection * 180 / M_PI) + "° at strength " + fmt(c.kickStrength);
-    case MotionCommand::Body::Special: return "special motion " + std::to_string(static_cast<int>(c.special));
+      return "kick toward " + fmt(c.kickDirection * 180 / M_PI) + "° at strength " +
+             fmt(c.kickStrength);
+    case MotionCommand::Body::Special:
+      return "special motion " + std::to_string(static_cast<int>(c.special));
   }
   return "?";
 }
@@ -212,7 +237,9 @@ class MotionProbe final : public Probe {
     switch (kind_) {
       case Kind::None: return c.body == MotionCommand::Body::None;
       case Kind::Stand: return c.body == MotionCommand::Body::Velocity && !moving;
-      case Kind::Walk: return (c.body == MotionCommand::Body::Velocity && moving) || c.body == MotionCommand::Body::WalkTo;
+      case Kind::Walk:
+        return (c.body == MotionCommand::Body::Velocity && moving) ||
+               c.body == MotionCommand::Body::WalkTo;
       case Kind::WalkTo: return c.body == MotionCommand::Body::WalkTo;
       case Kind::Kick: return c.body == MotionCommand::Body::Kick;
       case Kind::Special: return c.body == MotionCommand::Body::Special;
@@ -220,7 +247,9 @@ class MotionProbe final : public Probe {
     return false;
   }
   std::string expected() const override { return "motion " + name_; }
-  std::string actual(const Observation& o) const override { return describeCommand(o.agent->command()); }
+  std::string actual(const Observation& o) const override {
+    return describeCommand(o.agent->command());
+  }
 
  private:
   Kind kind_;
@@ -248,8 +277,11 @@ class KickProbe final : public Probe {
     return std::abs(diff) <= tolerance_ * M_PI / 180 + 1e-9;
   }
   std::string expected() const override {
-    std::string where = target_ == Target::Goal ? "the opponent goal" : target_ == Target::OwnGoal ? "the own goal" : fmt(angle_ * 180 / M_PI) + "°";
-    return "kick toward " + where + " ±" + fmt(tolerance_) + "°" + (minStrength_ > 0 ? " at strength >= " + fmt(minStrength_) : "");
+    std::string where = target_ == Target::Goal      ? "the opponent goal"
+                        : target_ == Target::OwnGoal ? "the own goal"
+                                                     : fmt(angle_ * 180 / M_PI) + "°";
+    return "kick toward " + where + " ±" + fmt(tolerance_) + "°" +
+           (minStrength_ > 0 ? " at strength >= " + fmt(minStrength_) : "");
   }
   std::string actual(const Observation& o) const override {
     std::string s = describeCommand(o.agent->command());
@@ -266,25 +298,38 @@ class KickProbe final : public Probe {
 
 class ParamProbe final : public Probe {
  public:
-  ParamProbe(std::string name, std::string value, double tolerance, SourceLocation where, SourceLocation valueWhere)
-      : name_(std::move(name)), text_(std::move(value)), tolerance_(tolerance), where_(std::move(where)), valueWhere_(std::move(valueWhere)) {}
+  ParamProbe(std::string name, std::string value, double tolerance, SourceLocation where,
+             SourceLocation valueWhere)
+      : name_(std::move(name)),
+        text_(std::move(value)),
+        tolerance_(tolerance),
+        where_(std::move(where)),
+        valueWhere_(std::move(valueWhere)) {}
   void resolve(const ScenarioData& d, const Behavior&, Diagnostics& diag) override {
     id_ = d.paramTable.find(name_);
     if (id_ == kNoParam) {
-      diag.error(where_, "no parameter '" + name_ + "' in what runs", didYouMean(name_, d.paramTable.names()));
+      diag.error(where_, "no parameter '" + name_ + "' in what runs",
+                 didYouMean(name_, d.paramTable.names()));
       return;
     }
     auto v = parseLiteral(d.paramTable.spec(id_).type, text_);
-    if (!v) diag.error(valueWhere_, "'" + text_ + "' is not a " + std::string(toString(d.paramTable.spec(id_).type)) + " for " + name_);
-    else value_ = *v;
+    if (!v)
+      diag.error(valueWhere_, "'" + text_ + "' is not a " +
+                                  std::string(toString(d.paramTable.spec(id_).type)) + " for " +
+                                  name_);
+    else
+      value_ = *v;
   }
   bool holds(const Observation& o) const override {
     const Value& v = o.agent->parameters().value(id_);
-    if (auto* d = std::get_if<double>(&v)) return std::abs(*d - std::get<double>(value_)) <= tolerance_;
+    if (auto* d = std::get_if<double>(&v))
+      return std::abs(*d - std::get<double>(value_)) <= tolerance_;
     return v == value_;
   }
   std::string expected() const override { return name_ + " = " + text_; }
-  std::string actual(const Observation& o) const override { return name_ + " = " + formatValue(o.agent->parameters().value(id_)); }
+  std::string actual(const Observation& o) const override {
+    return name_ + " = " + formatValue(o.agent->parameters().value(id_));
+  }
 
  private:
   std::string name_, text_;
@@ -303,14 +348,17 @@ class BlackboardProbe final : public Probe {
   void resolve(const ScenarioData& d, const Behavior&, Diagnostics& diag) override {
     slot_ = d.schema.find(key_);
     if (slot_ == kNoSlot) {
-      diag.error(where_, "no blackboard entry '" + key_ + "' in what runs", didYouMean(key_, d.schema.keys()));
+      diag.error(where_, "no blackboard entry '" + key_ + "' in what runs",
+                 didYouMean(key_, d.schema.keys()));
       return;
     }
     ValueType t = d.schema.info(slot_).type;
     if (t != ValueType::Any) {
       auto v = parseLiteral(t, text_);
-      if (!v) diag.error(where_, "'" + text_ + "' is not a " + std::string(toString(t)) + " for " + key_);
-      else value_ = *v;
+      if (!v)
+        diag.error(where_, "'" + text_ + "' is not a " + std::string(toString(t)) + " for " + key_);
+      else
+        value_ = *v;
     }
   }
   bool holds(const Observation& o) const override {
@@ -322,7 +370,9 @@ class BlackboardProbe final : public Probe {
   std::string expected() const override { return key_ + " = " + text_; }
   std::string actual(const Observation& o) const override {
     const Value& v = o.agent->blackboard().value(slot_);
-    return key_ + " = " + (std::holds_alternative<std::monostate>(v) ? std::string("(never written)") : formatValue(v));
+    return key_ + " = " +
+           (std::holds_alternative<std::monostate>(v) ? std::string("(never written)")
+                                                      : formatValue(v));
   }
 
  private:
@@ -339,7 +389,9 @@ class StatusProbe final : public Probe {
   explicit StatusProbe(Status s) : status_(s) {}
   bool holds(const Observation& o) const override { return o.status == status_; }
   std::string expected() const override { return "root returns " + std::string(toString(status_)); }
-  std::string actual(const Observation& o) const override { return "root returned " + std::string(toString(o.status)); }
+  std::string actual(const Observation& o) const override {
+    return "root returned " + std::string(toString(o.status));
+  }
 
  private:
   Status status_;
@@ -353,8 +405,9 @@ class GoalProbe final : public Probe {
   bool holds(const Observation& o) const override { return (scored_ ? o.scored : o.conceded) > 0; }
   std::string expected() const override { return scored_ ? "a goal scored" : "a goal conceded"; }
   std::string actual(const Observation& o) const override {
-    return std::to_string(o.scored) + " scored, " + std::to_string(o.conceded) + " conceded; ball at (" +
-           fmt(o.world->ballField.x()) + ", " + fmt(o.world->ballField.y()) + ")";
+    return std::to_string(o.scored) + " scored, " + std::to_string(o.conceded) +
+           " conceded; ball at (" + fmt(o.world->ballField.x()) + ", " +
+           fmt(o.world->ballField.y()) + ")";
   }
 
  private:
@@ -378,7 +431,8 @@ struct Count {
 
 class MockProbe final : public Probe {
  public:
-  MockProbe(std::string mock, Count count, std::map<std::string, std::string> with, SourceLocation where)
+  MockProbe(std::string mock, Count count, std::map<std::string, std::string> with,
+            SourceLocation where)
       : mock_(std::move(mock)), count_(count), with_(std::move(with)), where_(std::move(where)) {}
   void resolve(const ScenarioData& d, const Behavior&, Diagnostics& diag) override {
     std::vector<std::string> labels;
@@ -443,15 +497,17 @@ std::optional<Count> parseCount(const YAML::Node& n, const std::string& file, Di
       return c;
     }
   }
-  diag.error(at(file, n), "'called' must be a count such as 2 or \">= 1\" (operators == >= <= > < !=)");
+  diag.error(at(file, n),
+             "'called' must be a count such as 2 or \">= 1\" (operators == >= <= > < !=)");
   return std::nullopt;
 }
 
 }  // namespace
 
 const std::vector<std::string>& probeKeys() {
-  static const std::vector<std::string> k{"active", "not_active", "state", "intention", "motion", "kick",
-                                          "param", "blackboard", "status", "goal", "mock"};
+  static const std::vector<std::string> k{"active", "not_active", "state", "intention",
+                                          "motion", "kick",       "param", "blackboard",
+                                          "status", "goal",       "mock"};
   return k;
 }
 
@@ -469,12 +525,15 @@ std::unique_ptr<Probe> parseProbe(const YAML::Node& map, const std::string& file
   std::vector<std::pair<std::string, YAML::Node>> found;
   for (const auto& kv : map) {
     const std::string key = kv.first.Scalar();
-    if (std::find(probeKeys().begin(), probeKeys().end(), key) != probeKeys().end()) found.emplace_back(key, kv.second);
+    if (std::find(probeKeys().begin(), probeKeys().end(), key) != probeKeys().end())
+      found.emplace_back(key, kv.second);
   }
   if (found.size() != 1) {
     std::string all;
     for (const auto& k : probeKeys()) all += " " + k;
-    diag.error(at(file, map), found.empty() ? "the expectation names no condition" : "an expectation checks one condition; write one expectation each",
+    diag.error(at(file, map),
+               found.empty() ? "the expectation names no condition"
+                             : "an expectation checks one condition; write one expectation each",
                "conditions:" + all);
     return nullptr;
   }
@@ -490,13 +549,15 @@ std::unique_ptr<Probe> parseProbe(const YAML::Node& map, const std::string& file
   if (key == "state" || key == "intention") {
     const char* owner = key == "state" ? "machine" : "arbitrator";
     if (!v.IsMap() || !checkKeys(v, {owner, "is"}, file, key, diag) || !v[owner] || !v["is"]) {
-      diag.error(where, key + " is a map {" + owner + ": NAME, is: " + (key == "state" ? "STATE" : "OPTION") + "}");
+      diag.error(where, key + " is a map {" + owner +
+                            ": NAME, is: " + (key == "state" ? "STATE" : "OPTION") + "}");
       return nullptr;
     }
     auto a = text(v[owner], file, owner, diag);
     auto b = text(v["is"], file, "is", diag);
     if (!a || !b) return nullptr;
-    if (key == "state") return std::make_unique<StateProbe>(*a, *b, at(file, v[owner]), at(file, v["is"]));
+    if (key == "state")
+      return std::make_unique<StateProbe>(*a, *b, at(file, v[owner]), at(file, v["is"]));
     return std::make_unique<IntentionProbe>(*a, *b, at(file, v[owner]), at(file, v["is"]));
   }
   if (key == "motion") {
@@ -512,18 +573,26 @@ std::unique_ptr<Probe> parseProbe(const YAML::Node& map, const std::string& file
   }
   if (key == "kick") {
     if (v.IsNull()) return std::make_unique<KickProbe>(KickProbe::Target::Goal, 0, 180, 0);
-    if (!v.IsMap() || !checkKeys(v, {"direction", "tolerance_deg", "min_strength"}, file, "kick", diag)) {
-      if (!v.IsMap()) diag.error(where, "kick is a map {direction: goal | own_goal | DEGREES, tolerance_deg: 10}");
+    if (!v.IsMap() ||
+        !checkKeys(v, {"direction", "tolerance_deg", "min_strength"}, file, "kick", diag)) {
+      if (!v.IsMap())
+        diag.error(where,
+                   "kick is a map {direction: goal | own_goal | DEGREES, tolerance_deg: 10}");
       return nullptr;
     }
     KickProbe::Target target = KickProbe::Target::Goal;
     double angle = 0, tol = 10, strength = 0;
     if (v["direction"]) {
       const std::string d = v["direction"].Scalar();
-      if (d == "goal") target = KickProbe::Target::Goal;
-      else if (d == "own_goal") target = KickProbe::Target::OwnGoal;
-      else if (auto a = number(v["direction"], file, "kick direction (goal, own_goal or degrees)", diag)) target = KickProbe::Target::Angle, angle = *a * M_PI / 180;
-      else return nullptr;
+      if (d == "goal")
+        target = KickProbe::Target::Goal;
+      else if (d == "own_goal")
+        target = KickProbe::Target::OwnGoal;
+      else if (auto a =
+                   number(v["direction"], file, "kick direction (goal, own_goal or degrees)", diag))
+        target = KickProbe::Target::Angle, angle = *a * M_PI / 180;
+      else
+        return nullptr;
     }
     if (v["tolerance_deg"]) {
       auto t = number(v["tolerance_deg"], file, "tolerance_deg", diag);
@@ -551,7 +620,8 @@ std::unique_ptr<Probe> parseProbe(const YAML::Node& map, const std::string& file
       if (!value) diag.error(at(file, v["is"]), "'is' must be a scalar, [x, y] or [x, y, theta]");
       return nullptr;
     }
-    if (key == "blackboard") return std::make_unique<BlackboardProbe>(*n, *value, at(file, v[nameKey]));
+    if (key == "blackboard")
+      return std::make_unique<BlackboardProbe>(*n, *value, at(file, v[nameKey]));
     double tol = 1e-9;
     if (v["tolerance"]) {
       auto t = number(v["tolerance"], file, "tolerance", diag);
@@ -566,14 +636,16 @@ std::unique_ptr<Probe> parseProbe(const YAML::Node& map, const std::string& file
     if (*t == "success") return std::make_unique<StatusProbe>(Status::Success);
     if (*t == "failure") return std::make_unique<StatusProbe>(Status::Failure);
     if (*t == "running") return std::make_unique<StatusProbe>(Status::Running);
-    diag.error(where, "status is success, failure or running", didYouMean(*t, {"success", "failure", "running"}));
+    diag.error(where, "status is success, failure or running",
+               didYouMean(*t, {"success", "failure", "running"}));
     return nullptr;
   }
   if (key == "goal") {
     auto t = text(v, file, key, diag);
     if (!t) return nullptr;
     if (*t == "scored" || *t == "conceded") return std::make_unique<GoalProbe>(*t == "scored");
-    diag.error(where, "goal is scored (by the tested robot's team) or conceded", didYouMean(*t, {"scored", "conceded"}));
+    diag.error(where, "goal is scored (by the tested robot's team) or conceded",
+               didYouMean(*t, {"scored", "conceded"}));
     return nullptr;
   }
   // mock

@@ -23,7 +23,9 @@ std::string fmt3(double v) {
 
 }  // namespace
 
-void registerPhysics(const std::string& name, PhysicsFactory factory) { physicsRegistry()[name] = std::move(factory); }
+void registerPhysics(const std::string& name, PhysicsFactory factory) {
+  physicsRegistry()[name] = std::move(factory);
+}
 
 std::vector<std::string> physicsNames() {
   std::vector<std::string> out;
@@ -50,9 +52,10 @@ std::string Failure::str() const {
 }
 
 std::string ScenarioResult::str() const {
-  if (!errors.empty()) return "ERROR " + (name.empty() ? file : name) + " (" + file + ")\n" + errors.str();
-  std::string s = std::string(passed() ? "PASS " : "FAIL ") + name + " (" + file + ", " + std::to_string(ticks) +
-                  " ticks, " + fmt3(simulated) + " s)\n";
+  if (!errors.empty())
+    return "ERROR " + (name.empty() ? file : name) + " (" + file + ")\n" + errors.str();
+  std::string s = std::string(passed() ? "PASS " : "FAIL ") + name + " (" + file + ", " +
+                  std::to_string(ticks) + " ticks, " + fmt3(simulated) + " s)\n";
   for (const auto& f : failures) s += f.str();
   return s;
 }
@@ -60,15 +63,16 @@ std::string ScenarioResult::str() const {
 Scenario::Scenario(std::unique_ptr<ScenarioData> data) : data_(std::move(data)) {}
 Scenario::~Scenario() = default;
 
-std::unique_ptr<Scenario> Scenario::parse(const std::string& text, const std::string& path, Diagnostics& diag,
-                                          const ScenarioOptions& options) {
+std::unique_ptr<Scenario> Scenario::parse(const std::string& text, const std::string& path,
+                                          Diagnostics& diag, const ScenarioOptions& options) {
   auto d = std::make_unique<ScenarioData>();
   if (!readScenario(text, path, *d, diag)) return nullptr;
   if (!buildScenario(*d, options.registry, diag)) return nullptr;
   return std::unique_ptr<Scenario>(new Scenario(std::move(d)));
 }
 
-std::unique_ptr<Scenario> Scenario::load(const std::string& path, Diagnostics& diag, const ScenarioOptions& options) {
+std::unique_ptr<Scenario> Scenario::load(const std::string& path, Diagnostics& diag,
+                                         const ScenarioOptions& options) {
   std::ifstream in(path);
   if (!in) {
     diag.error({path, 0, 0}, "cannot open scenario file");
@@ -96,16 +100,19 @@ ScenarioResult runScenarioFile(const std::string& path, const ScenarioOptions& o
   return s->run();
 }
 
-std::vector<std::string> findScenarioFiles(const std::vector<std::string>& paths, Diagnostics& diag) {
+std::vector<std::string> findScenarioFiles(const std::vector<std::string>& paths,
+                                           Diagnostics& diag) {
   namespace fs = std::filesystem;
   std::vector<std::string> out;
   for (const auto& p : paths) {
     std::error_code ec;
     if (fs::is_directory(p, ec)) {
       std::vector<std::string> found;
-      for (auto it = fs::recursive_directory_iterator(p, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      for (auto it = fs::recursive_directory_iterator(p, ec);
+           !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
         const auto ext = it->path().extension();
-        if (it->is_regular_file() && (ext == ".yaml" || ext == ".yml")) found.push_back(it->path().string());
+        if (it->is_regular_file() && (ext == ".yaml" || ext == ".yml"))
+          found.push_back(it->path().string());
       }
       std::sort(found.begin(), found.end());
       out.insert(out.end(), found.begin(), found.end());
@@ -138,17 +145,19 @@ void writeJUnit(const std::vector<ScenarioResult>& results, std::ostream& out) {
   int failures = 0, errors = 0;
   double time = 0;
   for (const auto& r : results) {
-    if (!r.errors.empty()) ++errors;
-    else if (!r.failures.empty()) ++failures;
+    if (!r.errors.empty())
+      ++errors;
+    else if (!r.failures.empty())
+      ++failures;
     time += r.wallSeconds;
   }
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out << "<testsuites>\n";
-  out << "  <testsuite name=\"libero scenarios\" tests=\"" << results.size() << "\" failures=\"" << failures
-      << "\" errors=\"" << errors << "\" time=\"" << fmt3(time) << "\">\n";
+  out << "  <testsuite name=\"libero scenarios\" tests=\"" << results.size() << "\" failures=\""
+      << failures << "\" errors=\"" << errors << "\" time=\"" << fmt3(time) << "\">\n";
   for (const auto& r : results) {
-    out << "    <testcase classname=\"" << xmlEscape(r.file) << "\" name=\"" << xmlEscape(r.name) << "\" time=\""
-        << fmt3(r.wallSeconds) << "\"";
+    out << "    <testcase classname=\"" << xmlEscape(r.file) << "\" name=\"" << xmlEscape(r.name)
+        << "\" time=\"" << fmt3(r.wallSeconds) << "\"";
     if (r.passed()) {
       out << "/>\n";
       continue;
@@ -159,7 +168,8 @@ void writeJUnit(const std::vector<ScenarioResult>& results, std::ostream& out) {
           << xmlEscape(r.errors.str()) << "</error>\n";
     }
     for (const auto& f : r.failures)
-      out << "      <failure message=\"" << xmlEscape(f.expectation) << "\">" << xmlEscape(f.str()) << "</failure>\n";
+      out << "      <failure message=\"" << xmlEscape(f.expectation) << "\">" << xmlEscape(f.str())
+          << "</failure>\n";
     out << "    </testcase>\n";
   }
   out << "  </testsuite>\n</testsuites>\n";

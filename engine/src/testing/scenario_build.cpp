@@ -52,9 +52,13 @@ void compileMockScript(ScenarioData& d, MockSpec& m, std::size_t index, Diagnost
     ResolvedName r;
     r.name = n;
     if (n == "result" || n == "state_time" || n == "ticks" || n == "calls") {
-      r.slot = n == "result" ? m.resultSlot : n == "state_time" ? m.stateTimeSlot : n == "ticks" ? m.ticksSlot : m.callsSlot;
+      r.slot = n == "result"       ? m.resultSlot
+               : n == "state_time" ? m.stateTimeSlot
+               : n == "ticks"      ? m.ticksSlot
+                                   : m.callsSlot;
       r.type = d.schema.info(r.slot).type;
-      if (write && n != "result") diag.error(m.luaWhere, "a mock expression cannot assign '" + n + "'");
+      if (write && n != "result")
+        diag.error(m.luaWhere, "a mock expression cannot assign '" + n + "'");
     } else if (write) {
       diag.error(m.luaWhere, "a mock expression returns a status; it cannot assign '" + n + "'");
     } else if (std::find(ports.begin(), ports.end(), n) != ports.end()) {
@@ -74,7 +78,8 @@ void compileMockScript(ScenarioData& d, MockSpec& m, std::size_t index, Diagnost
   };
   for (const auto& n : names->reads) resolve(n, false);
   for (const auto& n : names->writes)
-    if (std::find(names->reads.begin(), names->reads.end(), n) == names->reads.end()) resolve(n, true);
+    if (std::find(names->reads.begin(), names->reads.end(), n) == names->reads.end())
+      resolve(n, true);
   if (!diag.empty()) return;
   m.script = d.scripts->compile(text, ExpressionUse::Script, Dialect::Lua, where, resolved, diag);
 }
@@ -91,15 +96,18 @@ bool configureComposer(const ScenarioData& d, ParameterComposer& composer, Diagn
   for (const auto& [name, text] : d.params) {
     ParamId id = d.paramTable.find(name);
     if (id == kNoParam) {
-      diag.error(text.where, "no parameter '" + name + "' in what runs", didYouMean(name, d.paramTable.names()));
+      diag.error(text.where, "no parameter '" + name + "' in what runs",
+                 didYouMean(name, d.paramTable.names()));
       continue;
     }
     const ParamSpec& spec = d.paramTable.spec(id);
     auto v = parseLiteral(spec.type, text.value);
     if (!v && spec.type == ValueType::Int)
-      if (auto dv = parseLiteral(ValueType::Double, text.value)) v = Value(static_cast<std::int64_t>(std::get<double>(*dv)));
+      if (auto dv = parseLiteral(ValueType::Double, text.value))
+        v = Value(static_cast<std::int64_t>(std::get<double>(*dv)));
     if (!v) {
-      diag.error(text.where, "'" + text.value + "' is not a " + std::string(toString(spec.type)) + " for " + name);
+      diag.error(text.where, "'" + text.value + "' is not a " + std::string(toString(spec.type)) +
+                                 " for " + name);
       continue;
     }
     Diagnostics local;
@@ -108,18 +116,21 @@ bool configureComposer(const ScenarioData& d, ParameterComposer& composer, Diagn
   }
   for (const auto& [name, value] : d.flags) {
     if (!d.tactics) {
-      diag.error(value.second, "flag '" + name + "' needs a tactics file", "add run: {tactics: FILE}");
+      diag.error(value.second, "flag '" + name + "' needs a tactics file",
+                 "add run: {tactics: FILE}");
       continue;
     }
     if (!composer.forceFlag(name, value.first))
-      diag.error(value.second, "no director flag '" + name + "' in " + d.tacticsPath, didYouMean(name, d.tactics->flagNames()));
+      diag.error(value.second, "no director flag '" + name + "' in " + d.tacticsPath,
+                 didYouMean(name, d.tactics->flagNames()));
   }
   return diag.size() == before;
 }
 
 }  // namespace
 
-bool configureScenarioComposer(const ScenarioData& d, ParameterComposer& composer, Diagnostics& diag) {
+bool configureScenarioComposer(const ScenarioData& d, ParameterComposer& composer,
+                               Diagnostics& diag) {
   return configureComposer(d, composer, diag);
 }
 
@@ -170,9 +181,13 @@ bool buildScenario(ScenarioData& d, const Registry* base, Diagnostics& diag) {
       ValueType t = d.schema.info(a.slot).type;
       auto v = parseLiteral(t == ValueType::Any ? guessType(a.text) : t, a.text);
       if (!v && t == ValueType::Int)
-        if (auto dv = parseLiteral(ValueType::Double, a.text)) v = Value(static_cast<std::int64_t>(std::get<double>(*dv)));
-      if (!v) diag.error(a.where, "'" + a.text + "' is not a " + std::string(toString(t)) + " for '" + a.key + "'");
-      else a.value = *v;
+        if (auto dv = parseLiteral(ValueType::Double, a.text))
+          v = Value(static_cast<std::int64_t>(std::get<double>(*dv)));
+      if (!v)
+        diag.error(a.where, "'" + a.text + "' is not a " + std::string(toString(t)) + " for '" +
+                                a.key + "'");
+      else
+        a.value = *v;
     }
 
   ParameterComposer composer(d.paramTable, d.tactics.get());
@@ -186,9 +201,12 @@ bool buildScenario(ScenarioData& d, const Registry* base, Diagnostics& diag) {
     if (!m->skill.empty())
       for (const NodeInfo* n : d.program->nodes()) m->instances += n->id == m->skill;
     if (m->instances == 0)
-      diag.error(m->where, m->pattern.empty() ? "no node '" + m->skill + "' in what runs: the mock replaces nothing"
-                                              : "no skill's node path matches '" + m->pattern + "'",
-                 m->pattern.empty() ? std::string() : "node paths look like '" + d.program->nodes().back()->path + "'");
+      diag.error(
+          m->where,
+          m->pattern.empty() ? "no node '" + m->skill + "' in what runs: the mock replaces nothing"
+                             : "no skill's node path matches '" + m->pattern + "'",
+          m->pattern.empty() ? std::string()
+                             : "node paths look like '" + d.program->nodes().back()->path + "'");
     m->instances = 0;
   }
   for (auto& x : d.expectations) x.probe->resolve(d, *instance, diag);
@@ -196,7 +214,8 @@ bool buildScenario(ScenarioData& d, const Registry* base, Diagnostics& diag) {
     auto names = physicsNames();
     if (std::find(names.begin(), names.end(), d.physics) == names.end())
       diag.error(d.physicsWhere, "unknown physics '" + d.physics + "'",
-                 names.empty() ? "no physics is registered (sim2d: registerSim2dPhysics())" : didYouMean(d.physics, names));
+                 names.empty() ? "no physics is registered (sim2d: registerSim2dPhysics())"
+                               : didYouMean(d.physics, names));
   }
   d.coverageItems = coverageItems(*d.program, *instance);
   return diag.size() == before;

@@ -35,17 +35,26 @@ struct MockSpec {
   NodeCategory category = NodeCategory::Action;  // for skills no plugin provides
   // What the mock commands while it is ticked (so a mocked skill can move the robot on sim2d
   // and be checked by motion and kick expectations).
-  enum class Motion : std::uint8_t { None, Stand, Velocity, WalkToBall, WalkTo, KickGoal, KickOwnGoal, KickAngle };
+  enum class Motion : std::uint8_t {
+    None,
+    Stand,
+    Velocity,
+    WalkToBall,
+    WalkTo,
+    KickGoal,
+    KickOwnGoal,
+    KickAngle
+  };
   Motion motion = Motion::None;
   Pose2 motionPose;  // Velocity: vx, vy, omega; WalkTo: target; KickAngle: theta
   double kickStrength = 0.8;
-  int instances = 0;                             // nodes replaced (load-time check)
-  std::vector<MockCall>* log = nullptr;          // set per run
+  int instances = 0;                     // nodes replaced (load-time check)
+  std::vector<MockCall>* log = nullptr;  // set per run
 };
 
 struct ScriptStep {
-  int tick = -1;      // either a tick ...
-  double time = -1;   // ... or a time (seconds)
+  int tick = -1;     // either a tick ...
+  double time = -1;  // ... or a time (seconds)
   SourceLocation where;
   WorldPatch world;
   struct Assignment {
@@ -63,9 +72,9 @@ enum class When : std::uint8_t { At, AtEnd, Eventually, Always, Never };
 
 struct Expectation {
   When when = When::AtEnd;
-  double at = -1;   // At: seconds (or atTick)
+  double at = -1;  // At: seconds (or atTick)
   int atTick = -1;
-  double from = 0;  // window start, seconds
+  double from = 0;    // window start, seconds
   double until = -1;  // window end (within), seconds; -1: the end of the run
   SourceLocation where;
   std::unique_ptr<Probe> probe;
@@ -105,7 +114,8 @@ struct ScenarioData {
 };
 
 // scenario_reader.cpp: YAML -> ScenarioData (syntax, keys, values). Returns false on error.
-bool readScenario(const std::string& text, const std::string& path, ScenarioData& out, Diagnostics& diag);
+bool readScenario(const std::string& text, const std::string& path, ScenarioData& out,
+                  Diagnostics& diag);
 // scenario_build.cpp: builds the program with the mocks and resolves every name.
 bool buildScenario(ScenarioData& data, const Registry* base, Diagnostics& diag);
 // scenario_run.cpp: one run from the initial situation.
@@ -113,6 +123,7 @@ ScenarioResult runScenario(ScenarioData& data);
 // scenario.cpp: the registered physics named `name` (checked at load).
 std::unique_ptr<Physics> makePhysics(const std::string& name, const PhysicsSetup& setup);
 // The role layer, overrides and forced flags of the scenario, applied to a composer.
-bool configureScenarioComposer(const ScenarioData& data, ParameterComposer& composer, Diagnostics& diag);
+bool configureScenarioComposer(const ScenarioData& data, ParameterComposer& composer,
+                               Diagnostics& diag);
 
 }  // namespace libero::testing

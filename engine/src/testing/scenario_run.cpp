@@ -36,7 +36,9 @@ struct Tracked {
 std::string Expectation::describe() const {
   std::string p = probe->expected();
   switch (when) {
-    case When::At: return (atTick >= 0 ? "at tick " + std::to_string(atTick) : "at " + fmt(at) + " s") + ": " + p;
+    case When::At:
+      return (atTick >= 0 ? "at tick " + std::to_string(atTick) : "at " + fmt(at) + " s") + ": " +
+             p;
     case When::AtEnd: return "at the end: " + p;
     case When::Eventually:
       return "eventually" + (until >= 0 ? " within " + fmt(until) + " s" : std::string()) +
@@ -150,9 +152,11 @@ ScenarioResult runScenario(ScenarioData& d) {
     result.finalStatus = o.status;
 
     for (std::size_t i = 0; i < machines.size(); ++i)
-      if (int k = stateIndexIn(*machines[i], o.cycle); k >= 0) result.coverage.reached.insert(stateKeyOf[i][static_cast<std::size_t>(k)]);
+      if (int k = stateIndexIn(*machines[i], o.cycle); k >= 0)
+        result.coverage.reached.insert(stateKeyOf[i][static_cast<std::size_t>(k)]);
     for (std::size_t i = 0; i < arbitrators.size(); ++i)
-      if (int k = intentionIndex(*arbitrators[i]); k >= 0) result.coverage.reached.insert(optionKeyOf[i][static_cast<std::size_t>(k)]);
+      if (int k = intentionIndex(*arbitrators[i]); k >= 0)
+        result.coverage.reached.insert(optionKeyOf[i][static_cast<std::size_t>(k)]);
 
     const bool last = tick == ticks - 1;
     for (auto& tr : tracked) {
@@ -175,14 +179,18 @@ ScenarioResult runScenario(ScenarioData& d) {
           break;
         case When::Eventually:
           if (!inWindow) break;
-          if (x.probe->holds(o)) tr.done = tr.satisfied = true;
-          else if (lastInWindow) tr.done = true, fail(x, o);
+          if (x.probe->holds(o))
+            tr.done = tr.satisfied = true;
+          else if (lastInWindow)
+            tr.done = true, fail(x, o);
           break;
         case When::Always:
         case When::Never:
           if (!inWindow) break;
-          if (x.probe->holds(o) != (x.when == When::Always)) tr.done = true, fail(x, o);
-          else if (lastInWindow) tr.done = true;
+          if (x.probe->holds(o) != (x.when == When::Always))
+            tr.done = true, fail(x, o);
+          else if (lastInWindow)
+            tr.done = true;
           break;
       }
     }
@@ -196,17 +204,20 @@ ScenarioResult runScenario(ScenarioData& d) {
     f.tick = ticks - 1;
     f.time = (ticks - 1) * dt;
     f.expected = tr.x->probe->expected();
-    f.actual = "the run ended first (" + std::to_string(ticks) + " ticks, " + fmt(ticks * dt) + " s)";
+    f.actual =
+        "the run ended first (" + std::to_string(ticks) + " ticks, " + fmt(ticks * dt) + " s)";
     f.activePath = "-";
     f.recent = trace.recent();
     result.failures.push_back(std::move(f));
   }
   for (const NodeInfo* n : d.program->nodes())
-    if (n->index < trace.reached().size() && trace.reached()[n->index]) result.coverage.reached.insert(nodeKey(*n));
+    if (n->index < trace.reached().size() && trace.reached()[n->index])
+      result.coverage.reached.insert(nodeKey(*n));
   for (const auto& m : d.mocks) m->log = nullptr;
   result.ticks = ticks;
   result.simulated = ticks * dt;
-  result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  result.wallSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   return result;
 }
 

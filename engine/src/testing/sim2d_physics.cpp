@@ -38,7 +38,8 @@ sim2d::SimConfig configFor(const PhysicsSetup& s) {
 
 class Sim2dPhysics final : public Physics {
  public:
-  explicit Sim2dPhysics(const PhysicsSetup& s) : sim_(configFor(s), s.seed), number_(s.number), others_(s.others) {
+  explicit Sim2dPhysics(const PhysicsSetup& s)
+      : sim_(configFor(s), s.seed), number_(s.number), others_(s.others) {
     const WorldPatch& w = s.world;
     const int size0 = sim_.teamSize(0), size1 = sim_.teamSize(1);
     // Team 0: the tested robot and its teammates in the order listed (numbers other than its own).
@@ -54,7 +55,8 @@ class Sim2dPhysics final : public Physics {
       }
     }
     const int opponents = w.opponents ? static_cast<int>(w.opponents->size()) : 0;
-    for (int i = 0; i < opponents; ++i) sim_.placeRobot(1, i, (*w.opponents)[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < opponents; ++i)
+      sim_.placeRobot(1, i, (*w.opponents)[static_cast<std::size_t>(i)]);
     sim_.placeBall(w.ball.value_or(Vec2{0, 0}), w.ballVelocity.value_or(Vec2{0, 0}));
     sim_.setGameState(toSim(w.gameState.value_or(GameState::Playing)));
     // Robots the sizes need but the scenario does not place are taken off the field.
@@ -91,8 +93,10 @@ class Sim2dPhysics final : public Physics {
         const Vec2 goal{team == 0 ? half : -half, 0};
         const double aim = std::atan2(goal.y() - ball.y(), goal.x() - ball.x());
         MotionCommand c;
-        if ((ball - r.pose.position()).norm() < 0.3) c.kick(aim, 0.8);
-        else c.walkTo({ball.x() - 0.2 * std::cos(aim), ball.y() - 0.2 * std::sin(aim), aim});
+        if ((ball - r.pose.position()).norm() < 0.3)
+          c.kick(aim, 0.8);
+        else
+          c.walkTo({ball.x() - 0.2 * std::cos(aim), ball.y() - 0.2 * std::sin(aim), aim});
         sim_.setCommand(team, i, c);
       }
   }
@@ -106,7 +110,9 @@ class Sim2dPhysics final : public Physics {
 }  // namespace
 
 void registerSim2dPhysics() {
-  registerPhysics("sim2d", [](const PhysicsSetup& s) -> std::unique_ptr<Physics> { return std::make_unique<Sim2dPhysics>(s); });
+  registerPhysics("sim2d", [](const PhysicsSetup& s) -> std::unique_ptr<Physics> {
+    return std::make_unique<Sim2dPhysics>(s);
+  });
 }
 
 }  // namespace libero::testing

@@ -23,16 +23,20 @@ class TraceRecorder final : public TraceSink {
       if (node.index < reached_.size()) reached_[node.index] = true;
     push(node.path + ": " + std::string(toString(from)) + " -> " + std::string(toString(to)));
   }
-  void transition(const NodeInfo& option, std::string_view from, std::string_view to, std::string_view reason) override {
-    push(option.path + ": state " + std::string(from.empty() ? "-" : from) + " -> " + std::string(to) +
-         (reason.empty() ? "" : "  (" + std::string(reason) + ")"));
+  void transition(const NodeInfo& option, std::string_view from, std::string_view to,
+                  std::string_view reason) override {
+    push(option.path + ": state " + std::string(from.empty() ? "-" : from) + " -> " +
+         std::string(to) + (reason.empty() ? "" : "  (" + std::string(reason) + ")"));
   }
-  void intention(const NodeInfo& arb, std::string_view from, std::string_view to, std::string_view reason) override {
-    push(arb.path + ": intention " + std::string(from.empty() ? "-" : from) + " -> " + std::string(to.empty() ? "-" : to) +
+  void intention(const NodeInfo& arb, std::string_view from, std::string_view to,
+                 std::string_view reason) override {
+    push(arb.path + ": intention " + std::string(from.empty() ? "-" : from) + " -> " +
+         std::string(to.empty() ? "-" : to) +
          (reason.empty() ? "" : "  (" + std::string(reason) + ")"));
   }
   void parameter(std::string_view name, const Value& value, std::string_view source) override {
-    push("param " + std::string(name) + " = " + formatValue(value) + " (" + std::string(source) + ")");
+    push("param " + std::string(name) + " = " + formatValue(value) + " (" + std::string(source) +
+         ")");
   }
   void flag(std::string_view, bool) override {}  // evaluated every tick: too chatty to keep
   void error(const NodeInfo* node, std::string_view message) override {

@@ -45,10 +45,14 @@ void applyPatch(const WorldPatch& p, WorldModel& w) {
 
 void advanceScriptedWorld(WorldModel& w, double time, double dt) {
   w.time = time;
-  if (w.ballSeen) w.ballAge = 0;
-  else w.ballAge += dt;
-  if (w.gameState == GameState::Playing && w.timeLeft > 0) w.timeLeft = std::max(0.0, w.timeLeft - dt);
-  if (w.penalized && w.penaltyRemaining > 0) w.penaltyRemaining = std::max(0.0, w.penaltyRemaining - dt);
+  if (w.ballSeen)
+    w.ballAge = 0;
+  else
+    w.ballAge += dt;
+  if (w.gameState == GameState::Playing && w.timeLeft > 0)
+    w.timeLeft = std::max(0.0, w.timeLeft - dt);
+  if (w.penalized && w.penaltyRemaining > 0)
+    w.penaltyRemaining = std::max(0.0, w.penaltyRemaining - dt);
   const double dx = w.ballField.x() - w.self.x, dy = w.ballField.y() - w.self.y;
   const double c = std::cos(w.self.theta), s = std::sin(w.self.theta);
   w.ballRelative = {c * dx + s * dy, -s * dx + c * dy};

@@ -4,8 +4,8 @@
 
 namespace libero::testing {
 
-bool checkKeys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& file,
-               const std::string& what, Diagnostics& diag) {
+bool checkKeys(const YAML::Node& map, const std::vector<std::string>& allowed,
+               const std::string& file, const std::string& what, Diagnostics& diag) {
   bool ok = true;
   for (const auto& kv : map) {
     const std::string key = kv.first.Scalar();
@@ -21,24 +21,29 @@ bool checkKeys(const YAML::Node& map, const std::vector<std::string>& allowed, c
   return ok;
 }
 
-std::optional<double> number(const YAML::Node& n, const std::string& file, const std::string& what, Diagnostics& diag) {
+std::optional<double> number(const YAML::Node& n, const std::string& file, const std::string& what,
+                             Diagnostics& diag) {
   if (n.IsScalar())
     if (auto v = parseLiteral(ValueType::Double, n.Scalar())) return std::get<double>(*v);
-  diag.error(at(file, n), what + " must be a number", n.IsScalar() ? "got '" + n.Scalar() + "'" : std::string());
+  diag.error(at(file, n), what + " must be a number",
+             n.IsScalar() ? "got '" + n.Scalar() + "'" : std::string());
   return std::nullopt;
 }
 
-std::optional<bool> boolean(const YAML::Node& n, const std::string& file, const std::string& what, Diagnostics& diag) {
+std::optional<bool> boolean(const YAML::Node& n, const std::string& file, const std::string& what,
+                            Diagnostics& diag) {
   if (n.IsScalar()) {
     const std::string& s = n.Scalar();
     if (s == "true" || s == "True" || s == "yes") return true;
     if (s == "false" || s == "False" || s == "no") return false;
   }
-  diag.error(at(file, n), what + " must be true or false", n.IsScalar() ? "got '" + n.Scalar() + "'" : std::string());
+  diag.error(at(file, n), what + " must be true or false",
+             n.IsScalar() ? "got '" + n.Scalar() + "'" : std::string());
   return std::nullopt;
 }
 
-std::optional<std::string> text(const YAML::Node& n, const std::string& file, const std::string& what, Diagnostics& diag) {
+std::optional<std::string> text(const YAML::Node& n, const std::string& file,
+                                const std::string& what, Diagnostics& diag) {
   if (n.IsScalar()) return n.Scalar();
   diag.error(at(file, n), what + " must be a text");
   return std::nullopt;
@@ -58,13 +63,15 @@ std::optional<std::vector<double>> numbers(const YAML::Node& n, std::size_t lo, 
 }
 }  // namespace
 
-std::optional<Vec2> vec2(const YAML::Node& n, const std::string& file, const std::string& what, Diagnostics& diag) {
+std::optional<Vec2> vec2(const YAML::Node& n, const std::string& file, const std::string& what,
+                         Diagnostics& diag) {
   if (auto v = numbers(n, 2, 2)) return Vec2{(*v)[0], (*v)[1]};
   diag.error(at(file, n), what + " must be [x, y] in metres");
   return std::nullopt;
 }
 
-std::optional<Pose2> pose(const YAML::Node& n, const std::string& file, const std::string& what, Diagnostics& diag) {
+std::optional<Pose2> pose(const YAML::Node& n, const std::string& file, const std::string& what,
+                          Diagnostics& diag) {
   if (auto v = numbers(n, 2, 3)) return Pose2{(*v)[0], (*v)[1], v->size() == 3 ? (*v)[2] : 0.0};
   diag.error(at(file, n), what + " must be [x, y, theta] (metres, radians)");
   return std::nullopt;
@@ -74,9 +81,12 @@ std::optional<std::string> literalText(const YAML::Node& n, ValueType* guess) {
   if (n.IsScalar()) {
     const std::string& s = n.Scalar();
     if (guess) {
-      if (s == "true" || s == "false") *guess = ValueType::Bool;
-      else if (parseLiteral(ValueType::Double, s)) *guess = ValueType::Double;
-      else *guess = ValueType::String;
+      if (s == "true" || s == "false")
+        *guess = ValueType::Bool;
+      else if (parseLiteral(ValueType::Double, s))
+        *guess = ValueType::Double;
+      else
+        *guess = ValueType::String;
     }
     return s;
   }

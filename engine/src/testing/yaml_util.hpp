@@ -19,16 +19,21 @@ inline SourceLocation at(const std::string& file, const YAML::Node& n) {
 }
 
 // Reports every key of `map` not in `allowed` (did-you-mean); false if there was one.
-bool checkKeys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& file,
-               const std::string& what, Diagnostics& diag);
+bool checkKeys(const YAML::Node& map, const std::vector<std::string>& allowed,
+               const std::string& file, const std::string& what, Diagnostics& diag);
 
-std::optional<double> number(const YAML::Node& n, const std::string& file, const std::string& what, Diagnostics& diag);
-std::optional<bool> boolean(const YAML::Node& n, const std::string& file, const std::string& what, Diagnostics& diag);
-std::optional<std::string> text(const YAML::Node& n, const std::string& file, const std::string& what, Diagnostics& diag);
+std::optional<double> number(const YAML::Node& n, const std::string& file, const std::string& what,
+                             Diagnostics& diag);
+std::optional<bool> boolean(const YAML::Node& n, const std::string& file, const std::string& what,
+                            Diagnostics& diag);
+std::optional<std::string> text(const YAML::Node& n, const std::string& file,
+                                const std::string& what, Diagnostics& diag);
 // [x, y]
-std::optional<Vec2> vec2(const YAML::Node& n, const std::string& file, const std::string& what, Diagnostics& diag);
+std::optional<Vec2> vec2(const YAML::Node& n, const std::string& file, const std::string& what,
+                         Diagnostics& diag);
 // [x, y, theta] (theta may be left out: 0)
-std::optional<Pose2> pose(const YAML::Node& n, const std::string& file, const std::string& what, Diagnostics& diag);
+std::optional<Pose2> pose(const YAML::Node& n, const std::string& file, const std::string& what,
+                          Diagnostics& diag);
 // A YAML value as the text parseLiteral reads: scalars verbatim, [x, y(, theta)] as "x;y(;theta)".
 std::optional<std::string> literalText(const YAML::Node& n, ValueType* guess = nullptr);
 

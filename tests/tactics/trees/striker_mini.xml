@@ -8,10 +8,10 @@
         <BallInRange distance="0.4"/>
         <Kick name="Shoot" strength="0.8"/>
       </Sequence>
-      <Sequence name="Chase">
+      <ReactiveSequence name="Chase">
         <BallSeen/>
         <ApproachBall/>
-      </Sequence>
+      </ReactiveSequence>
       <SearchBall name="BallSearch"/>
     </ReactiveFallback>
   </BehaviorTree>

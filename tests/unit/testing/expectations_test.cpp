@@ -21,9 +21,11 @@ Failure onlyFailure(const ScenarioResult& r) {
 }
 }  // namespace
 
-TEST_CASE("active: passes when a running node matches, fails with the active path", "[scenario][expect]") {
+TEST_CASE("active: passes when a running node matches, fails with the active path",
+          "[scenario][expect]") {
   CHECK(support::run(striker(kAligned, "  - {at: 0, active: \"*/PrecisionAttack/*\"}\n")).passed());
-  auto f = onlyFailure(support::run(striker(kFar, "  - {at: 0.5, active: \"*/PrecisionAttack/*\"}\n")));
+  auto f =
+      onlyFailure(support::run(striker(kFar, "  - {at: 0.5, active: \"*/PrecisionAttack/*\"}\n")));
   CHECK(f.tick == 15);
   CHECK(f.expected == "active: */PrecisionAttack/*");
   CHECK(f.actual == "active path: StrikerMini/Play/Chase/ApproachBall");
@@ -32,13 +34,15 @@ TEST_CASE("active: passes when a running node matches, fails with the active pat
 
 TEST_CASE("not_active and always: the first tick that breaks it fails", "[scenario][expect]") {
   CHECK(support::run(striker(kFar, "  - {always: {not_active: \"*/BallSearch\"}}\n")).passed());
-  auto f = onlyFailure(support::run(striker(kFar, "  - {always: {not_active: \"*/ApproachBall\"}}\n")));
+  auto f =
+      onlyFailure(support::run(striker(kFar, "  - {always: {not_active: \"*/ApproachBall\"}}\n")));
   CHECK(f.tick == 0);
   CHECK(f.expectation == "always: not active: */ApproachBall");
 }
 
 TEST_CASE("eventually fails at the end of its window", "[scenario][expect]") {
-  auto f = onlyFailure(support::run(striker(kFar, "  - {eventually: {within: 0.5, motion: kick}}\n")));
+  auto f =
+      onlyFailure(support::run(striker(kFar, "  - {eventually: {within: 0.5, motion: kick}}\n")));
   CHECK(f.tick == 15);
   CHECK(f.actual.rfind("walk to (", 0) == 0);
   CHECK_FALSE(f.recent.empty());
@@ -52,42 +56,59 @@ TEST_CASE("never fails at the first tick its condition holds", "[scenario][expec
 
 TEST_CASE("kick: direction toward the goal within the tolerance", "[scenario][expect]") {
   // From (2.8, 0) the goal centre (4.5, 0) is straight ahead.
-  CHECK(support::run(striker(kAligned, "  - {at: 0, kick: {direction: goal, tolerance_deg: 1}}\n")).passed());
-  auto f = onlyFailure(support::run(striker(kAligned, "  - {at: 0, kick: {direction: 30, tolerance_deg: 10}}\n")));
+  CHECK(support::run(striker(kAligned, "  - {at: 0, kick: {direction: goal, tolerance_deg: 1}}\n"))
+            .passed());
+  auto f = onlyFailure(
+      support::run(striker(kAligned, "  - {at: 0, kick: {direction: 30, tolerance_deg: 10}}\n")));
   CHECK(f.expected == "kick toward 30° ±10°");
   CHECK(f.actual.rfind("kick toward 0° at strength 0.8", 0) == 0);
-  CHECK_FALSE(support::run(striker(kAligned, "  - {at: 0, kick: {direction: own_goal}}\n")).passed());
+  CHECK_FALSE(
+      support::run(striker(kAligned, "  - {at: 0, kick: {direction: own_goal}}\n")).passed());
 }
 
 TEST_CASE("motion: walk, walk_to, stand and none", "[scenario][expect]") {
-  CHECK(support::run(striker(kFar, "  - {always: {motion: walk}}\n  - {always: {motion: walk_to}}\n")).passed());
-  CHECK(support::run(striker("{self: [0, 0, 0]}", "  - {always: {motion: walk}}\n")).passed());  // searching turns
+  CHECK(
+      support::run(striker(kFar, "  - {always: {motion: walk}}\n  - {always: {motion: walk_to}}\n"))
+          .passed());
+  CHECK(support::run(striker("{self: [0, 0, 0]}", "  - {always: {motion: walk}}\n"))
+            .passed());  // searching turns
   auto f = onlyFailure(support::run(striker(kFar, "  - {at: 0.2, motion: stand}\n")));
   CHECK(f.expected == "motion stand");
 }
 
 TEST_CASE("status: what the root returned at that tick", "[scenario][expect]") {
-  const std::string pass = "scenario: t\nrun: {behavior: trees/pass_play.xml}\nticks: 2\nmocks:\n"
-                           "  - {skill: Pass, result: [SUCCESS]}\n  - {skill: Shoot}\nexpect:\n";
+  const std::string pass =
+      "scenario: t\nrun: {behavior: trees/pass_play.xml}\nticks: 2\nmocks:\n"
+      "  - {skill: Pass, result: [SUCCESS]}\n  - {skill: Shoot}\nexpect:\n";
   CHECK(support::run(pass + "  - {at_tick: 0, status: success}\n").passed());
   auto f = onlyFailure(support::run(pass + "  - {at_end: {status: failure}}\n"));
   CHECK(f.actual == "root returned SUCCESS");
 }
 
 TEST_CASE("blackboard: an entry's value", "[scenario][expect]") {
-  const std::string pass = "scenario: t\nrun: {behavior: trees/pass_play.xml}\nticks: 2\nmocks:\n"
-                           "  - {skill: Pass, result: [SUCCESS]}\n  - {skill: Shoot}\nexpect:\n";
-  CHECK(support::run(pass + "  - {at_end: {blackboard: {key: play_done, is: \"yes\"}}}\n").passed());
-  auto f = onlyFailure(support::run(pass + "  - {at_end: {blackboard: {key: play_done, is: \"no\"}}}\n"));
+  const std::string pass =
+      "scenario: t\nrun: {behavior: trees/pass_play.xml}\nticks: 2\nmocks:\n"
+      "  - {skill: Pass, result: [SUCCESS]}\n  - {skill: Shoot}\nexpect:\n";
+  CHECK(
+      support::run(pass + "  - {at_end: {blackboard: {key: play_done, is: \"yes\"}}}\n").passed());
+  auto f = onlyFailure(
+      support::run(pass + "  - {at_end: {blackboard: {key: play_done, is: \"no\"}}}\n"));
   CHECK(f.actual == "play_done = yes");
 }
 
 TEST_CASE("param: the composed value, with overrides and flags", "[scenario][expect]") {
-  const std::string head = "scenario: t\nrun: {behavior: trees/striker_mini.xml, tactics: ../../roles/tactics.yaml}\nticks: 2\n";
+  const std::string head =
+      "scenario: t\nrun: {behavior: trees/striker_mini.xml, tactics: "
+      "../../roles/tactics.yaml}\nticks: 2\n";
   const std::string body = std::string(support::kStrikerMocks) + "expect:\n";
-  CHECK(support::run(head + "flags: {isDesperate: true}\n" + body + "  - {at_end: {param: {name: walk.max_speed, is: 0.5}}}\n").passed());
-  CHECK(support::run(head + "params: {walk.max_speed: 0.35}\n" + body + "  - {at_end: {param: {name: walk.max_speed, is: 0.35}}}\n").passed());
-  auto f = onlyFailure(support::run(head + body + "  - {at_end: {param: {name: walk.max_speed, is: 0.35}}}\n"));
+  CHECK(support::run(head + "flags: {isDesperate: true}\n" + body +
+                     "  - {at_end: {param: {name: walk.max_speed, is: 0.5}}}\n")
+            .passed());
+  CHECK(support::run(head + "params: {walk.max_speed: 0.35}\n" + body +
+                     "  - {at_end: {param: {name: walk.max_speed, is: 0.35}}}\n")
+            .passed());
+  auto f = onlyFailure(
+      support::run(head + body + "  - {at_end: {param: {name: walk.max_speed, is: 0.35}}}\n"));
   CHECK(f.actual == "walk.max_speed = 0.25");
 }
 
@@ -95,10 +116,14 @@ TEST_CASE("state: the state machine's state when it ran that tick", "[scenario][
   const std::string text =
       "scenario: t\nrun: {behavior: ../../trees/nao2012_goalie.xml}\nduration: 3\nmocks:\n"
       "  - {skill: IsPenalized, result: [FAILURE]}\n  - {skill: HasFallen, result: [FAILURE]}\n"
-      "  - {skill: AwayFromGoalPosition, result: [FAILURE]}\n  - {skill: Stand, result: [RUNNING]}\n"
-      "  - {skill: LookAround, result: [RUNNING]}\n  - {skill: GoToGoalPosition, result: [RUNNING]}\n"
+      "  - {skill: AwayFromGoalPosition, result: [FAILURE]}\n  - {skill: Stand, result: "
+      "[RUNNING]}\n"
+      "  - {skill: LookAround, result: [RUNNING]}\n  - {skill: GoToGoalPosition, result: "
+      "[RUNNING]}\n"
       "  - {skill: TrackBall, result: [RUNNING]}\n  - {skill: GetUp}\nexpect:\n";
-  CHECK(support::run(text + "  - {at: 1, state: {machine: Goalie, is: initial}}\n  - {at: 2.5, state: {machine: Goalie, is: badPos}}\n").passed());
+  CHECK(support::run(text + "  - {at: 1, state: {machine: Goalie, is: initial}}\n  - {at: 2.5, "
+                            "state: {machine: Goalie, is: badPos}}\n")
+            .passed());
   auto f = onlyFailure(support::run(text + "  - {at: 1, state: {machine: Goalie, is: goodPos}}\n"));
   CHECK(f.actual == "Goalie in state initial");
 }
@@ -110,17 +135,25 @@ TEST_CASE("intention: an arbitrator's current option", "[scenario][expect]") {
       "  - {skill: GoodPassingPosition, result: [FAILURE]}\n  - {skill: DribbleAlongTouchline}\n"
       "  - {skill: TurnToMiddle}\n  - {skill: Kick}\n  - {skill: ApproachBall, result: [RUNNING]}\n"
       "  - {skill: Patrol, result: [RUNNING]}\nexpect:\n";
-  CHECK(support::run(text + "  - {always: {intention: {arbitrator: AttackerStrategy, is: ApproachBall}}}\n").passed());
-  auto f = onlyFailure(support::run(text + "  - {at_end: {intention: {arbitrator: AttackerStrategy, is: Patrol}}}\n"));
+  CHECK(support::run(
+            text + "  - {always: {intention: {arbitrator: AttackerStrategy, is: ApproachBall}}}\n")
+            .passed());
+  auto f = onlyFailure(support::run(
+      text + "  - {at_end: {intention: {arbitrator: AttackerStrategy, is: Patrol}}}\n"));
   CHECK(f.actual == "AttackerStrategy intends ApproachBall");
 }
 
 TEST_CASE("mock: call counts, filtered by input values", "[scenario][expect]") {
-  CHECK(support::run(striker(kAligned, "  - {mock: Kick, called: \">= 1\"}\n  - {mock: SearchBall, called: 0}\n")).passed());
+  CHECK(support::run(
+            striker(kAligned,
+                    "  - {mock: Kick, called: \">= 1\"}\n  - {mock: SearchBall, called: 0}\n"))
+            .passed());
   auto f = onlyFailure(support::run(striker(kFar, "  - {mock: ApproachBall, called: \"< 10\"}\n")));
   CHECK(f.actual.rfind("ApproachBall called 30 times", 0) == 0);
-  CHECK(support::run(striker(kFar, "  - {mock: BallInRange, called: 30, with: {distance: 0.4}}\n")).passed());
-  CHECK(support::run(striker(kFar, "  - {mock: BallInRange, called: 0, with: {distance: 0.5}}\n")).passed());
+  CHECK(support::run(striker(kFar, "  - {mock: BallInRange, called: 30, with: {distance: 0.4}}\n"))
+            .passed());
+  CHECK(support::run(striker(kFar, "  - {mock: BallInRange, called: 0, with: {distance: 0.5}}\n"))
+            .passed());
 }
 
 TEST_CASE("at: an expectation whose moment is after the run fails", "[scenario][expect]") {
@@ -131,7 +164,8 @@ TEST_CASE("at: an expectation whose moment is after the run fails", "[scenario][
 TEST_CASE("goal: a goal on sim2d within the window", "[scenario][expect][sim2d]") {
   registerSim2dPhysics();
   const std::string text =
-      "scenario: t\nrun: {behavior: trees/striker_mini.xml}\nphysics: sim2d\nseed: 3\nduration: 20\n"
+      "scenario: t\nrun: {behavior: trees/striker_mini.xml}\nphysics: sim2d\nseed: 3\nduration: "
+      "20\n"
       "world: {number: 3, self: [1.5, 0.8, 0], ball: [2.5, 0], opponents: [[4.4, 1.2, 3.14]]}\n" +
       std::string(support::kStrikerMocks) + "expect:\n";
   CHECK(support::run(text + "  - {eventually: {within: 20, goal: scored}}\n").passed());

@@ -32,26 +32,34 @@ TEST_CASE("an unknown top-level key is an error with did-you-mean", "[scenario][
 }
 
 TEST_CASE("an unknown key inside an expectation names the expectation keys", "[scenario][errors]") {
-  auto e = firstError(support::striker("{ball: [1, 0]}", "  - {eventually: {within: 1, activ: \"*/Shoot\"}}\n"));
+  auto e = firstError(
+      support::striker("{ball: [1, 0]}", "  - {eventually: {within: 1, activ: \"*/Shoot\"}}\n"));
   CHECK(e.find("unknown key 'activ' in an expectation") != std::string::npos);
   CHECK(e.find("did you mean 'active'?") != std::string::npos);
   CHECK(e.find("test.yaml:13:") == 0);
 }
 
 TEST_CASE("an active path pattern that matches no node is an error", "[scenario][errors]") {
-  auto e = firstError(support::striker("{ball: [1, 0]}", "  - {at: 0.5, active: \"*/PrecisionAtack\"}\n"));
-  CHECK(e.rfind("test.yaml:13:23: error: no node of StrikerMini matches '*/PrecisionAtack'", 0) == 0);
+  auto e = firstError(
+      support::striker("{ball: [1, 0]}", "  - {at: 0.5, active: \"*/PrecisionAtack\"}\n"));
+  CHECK(e.rfind("test.yaml:13:23: error: no node of StrikerMini matches '*/PrecisionAtack'", 0) ==
+        0);
   CHECK(e.find("did you mean 'PrecisionAttack'?") != std::string::npos);
 }
 
 TEST_CASE("a state machine or state that does not exist is an error", "[scenario][errors]") {
-  const std::string head = "scenario: t\nrun: {behavior: ../../trees/nao2012_goalie.xml}\nexpect:\n";
+  const std::string head =
+      "scenario: t\nrun: {behavior: ../../trees/nao2012_goalie.xml}\nexpect:\n";
   const std::string mocks =
-      "mocks:\n  - {skill: IsPenalized}\n  - {skill: HasFallen}\n  - {skill: AwayFromGoalPosition}\n"
-      "  - {skill: Stand}\n  - {skill: LookAround}\n  - {skill: GoToGoalPosition}\n  - {skill: TrackBall}\n"
+      "mocks:\n  - {skill: IsPenalized}\n  - {skill: HasFallen}\n  - {skill: "
+      "AwayFromGoalPosition}\n"
+      "  - {skill: Stand}\n  - {skill: LookAround}\n  - {skill: GoToGoalPosition}\n  - {skill: "
+      "TrackBall}\n"
       "  - {skill: GetUp}\n";
-  auto e = firstError(head + "  - {at_end: {state: {machine: Goalie, is: goodPosition}}}\n" + mocks);
-  CHECK(e.rfind("test.yaml:4:44: error: state machine 'Goalie' has no state 'goodPosition'", 0) == 0);
+  auto e =
+      firstError(head + "  - {at_end: {state: {machine: Goalie, is: goodPosition}}}\n" + mocks);
+  CHECK(e.rfind("test.yaml:4:44: error: state machine 'Goalie' has no state 'goodPosition'", 0) ==
+        0);
   CHECK(e.find("did you mean 'goodPos'?") != std::string::npos);
   e = firstError(head + "  - {at_end: {state: {machine: Keeper, is: goodPos}}}\n" + mocks);
   CHECK(e.find("no state machine 'Keeper'") != std::string::npos);
@@ -62,10 +70,12 @@ TEST_CASE("an arbitrator option that does not exist is an error", "[scenario][er
       "scenario: t\nrun: {behavior: ../../trees/attacker_strategy.xml}\nmocks:\n"
       "  - {skill: HasBall, result: [FAILURE]}\n  - {skill: BallSeen, result: [FAILURE]}\n"
       "  - {skill: GoodPassingPosition, result: [FAILURE]}\n  - {skill: DribbleAlongTouchline}\n"
-      "  - {skill: TurnToMiddle}\n  - {skill: Kick}\n  - {skill: ApproachBall}\n  - {skill: Patrol}\n"
+      "  - {skill: TurnToMiddle}\n  - {skill: Kick}\n  - {skill: ApproachBall}\n  - {skill: "
+      "Patrol}\n"
       "expect:\n  - {at_end: {intention: {arbitrator: AttackerStrategy, is: Patroll}}}\n");
   CHECK(e.find("test.yaml:13:") == 0);
-  CHECK(e.find("arbitrator 'AttackerStrategy' has no option 'Patroll' (did you mean 'Patrol'?)") != std::string::npos);
+  CHECK(e.find("arbitrator 'AttackerStrategy' has no option 'Patroll' (did you mean 'Patrol'?)") !=
+        std::string::npos);
 }
 
 TEST_CASE("a path mock that matches no skill is an error", "[scenario][errors]") {
@@ -82,18 +92,23 @@ TEST_CASE("a name mock for a skill the behaviour does not use is an error", "[sc
   CHECK(e.rfind("test.yaml:7:13: error: no node 'Dribble' in what runs", 0) == 0);
 }
 
-TEST_CASE("a skill the behaviour uses without a plugin or mock is the builder's unknown node", "[scenario][errors]") {
-  auto e = firstError("scenario: t\nrun: {behavior: trees/striker_mini.xml}\nexpect:\n  - {status: running}\n");
+TEST_CASE("a skill the behaviour uses without a plugin or mock is the builder's unknown node",
+          "[scenario][errors]") {
+  auto e = firstError(
+      "scenario: t\nrun: {behavior: trees/striker_mini.xml}\nexpect:\n  - {status: running}\n");
   CHECK(e.find("striker_mini.xml:") == 0);
   CHECK(e.find("unknown node 'BallInRange'") != std::string::npos);
 }
 
-TEST_CASE("an unknown parameter, flag or mock name in an expectation is an error", "[scenario][errors]") {
-  auto e = firstError(support::striker("{ball: [1, 0]}", "  - {at_end: {param: {name: walk.speed, is: 1}}}\n"));
+TEST_CASE("an unknown parameter, flag or mock name in an expectation is an error",
+          "[scenario][errors]") {
+  auto e = firstError(
+      support::striker("{ball: [1, 0]}", "  - {at_end: {param: {name: walk.speed, is: 1}}}\n"));
   CHECK(e.find("no parameter 'walk.speed'") != std::string::npos);
   e = firstError(support::striker("{ball: [1, 0]}", "  - {mock: Kik, called: 1}\n"));
   CHECK(e.find("no mock 'Kik' in this scenario (did you mean 'Kick'?)") != std::string::npos);
-  e = firstError(support::striker("{ball: [1, 0]}", "  - {status: running}\n", "flags: {isDesperate: true}\n"));
+  e = firstError(support::striker("{ball: [1, 0]}", "  - {status: running}\n",
+                                  "flags: {isDesperate: true}\n"));
   CHECK(e.find("flag 'isDesperate' needs a tactics file") != std::string::npos);
 }
 
@@ -110,5 +125,6 @@ TEST_CASE("a Lua mock expression with an unknown name is an error", "[scenario][
   auto text = support::striker("{ball: [1, 0]}", "  - {status: running}\n");
   text.replace(text.find("result: \"ball_seen"), 18, "result: \"bal_seen");
   auto e = firstError(text);
-  CHECK(e.find("unknown name 'bal_seen' in mock expression (did you mean 'ball_seen'?)") != std::string::npos);
+  CHECK(e.find("unknown name 'bal_seen' in mock expression (did you mean 'ball_seen'?)") !=
+        std::string::npos);
 }

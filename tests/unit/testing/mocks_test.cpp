@@ -23,18 +23,23 @@ TEST_CASE("wildcards: * crosses slashes, ? is one character", "[scenario][glob]"
   CHECK(globMatch("*", ""));
 }
 
-TEST_CASE("a name mock returns its statuses per activation, the last repeating", "[scenario][mock]") {
-  auto r = support::run(kPass + "mocks:\n  - {skill: Pass, result: [RUNNING, RUNNING, SUCCESS]}\n  - {skill: Shoot}\n"
-                        "expect:\n  - {at_tick: 1, status: running}\n  - {at_tick: 2, status: success}\n"
-                        "  - {at_tick: 4, status: running}\n  - {at_tick: 5, status: success}\n");
+TEST_CASE("a name mock returns its statuses per activation, the last repeating",
+          "[scenario][mock]") {
+  auto r = support::run(
+      kPass +
+      "mocks:\n  - {skill: Pass, result: [RUNNING, RUNNING, SUCCESS]}\n  - {skill: Shoot}\n"
+      "expect:\n  - {at_tick: 1, status: running}\n  - {at_tick: 2, status: success}\n"
+      "  - {at_tick: 4, status: running}\n  - {at_tick: 5, status: success}\n");
   INFO(r.str());
   CHECK(r.passed());
   REQUIRE(r.calls["Pass"].size() == 6);
 }
 
 TEST_CASE("mock calls record the input ports' values", "[scenario][mock]") {
-  auto r = support::run(kPass + "script:\n  - {tick: 0, set: {pass_target: [1.5, -2]}}\n"
-                        "mocks:\n  - {skill: Pass}\n  - {skill: Shoot}\nexpect:\n  - {status: success}\n");
+  auto r = support::run(
+      kPass +
+      "script:\n  - {tick: 0, set: {pass_target: [1.5, -2]}}\n"
+      "mocks:\n  - {skill: Pass}\n  - {skill: Shoot}\nexpect:\n  - {status: success}\n");
   INFO(r.str());
   REQUIRE(r.calls["Pass"].size() == 6);
   const MockCall& c = r.calls["Pass"].front();
@@ -45,7 +50,9 @@ TEST_CASE("mock calls record the input ports' values", "[scenario][mock]") {
 }
 
 TEST_CASE("a path mock replaces every skill whose path matches", "[scenario][mock]") {
-  auto r = support::run(kPass + "mocks:\n  - {path: \"*/Deliver/*\", result: [FAILURE]}\n  - {skill: Pass}\n  - {skill: Shoot}\n"
+  auto r = support::run(kPass +
+                        "mocks:\n  - {path: \"*/Deliver/*\", result: [FAILURE]}\n  - {skill: "
+                        "Pass}\n  - {skill: Shoot}\n"
                         "expect:\n  - {always: {status: failure}}\n");
   INFO(r.str());
   CHECK(r.passed());
@@ -54,19 +61,26 @@ TEST_CASE("a path mock replaces every skill whose path matches", "[scenario][moc
 }
 
 TEST_CASE("a Lua mock reads its own clock, its ports and the blackboard", "[scenario][mock][lua]") {
-  auto r = support::run(kPass + "rate: 10\nmocks:\n"
-                        "  - {skill: Pass, result: \"state_time >= 0.3 and receiver == 2 and 'success' or 'running'\"}\n"
-                        "  - {skill: Shoot}\nexpect:\n  - {at_tick: 2, status: running}\n  - {at_tick: 3, status: success}\n");
+  auto r = support::run(kPass +
+                        "rate: 10\nmocks:\n"
+                        "  - {skill: Pass, result: \"state_time >= 0.3 and receiver == 2 and "
+                        "'success' or 'running'\"}\n"
+                        "  - {skill: Shoot}\nexpect:\n  - {at_tick: 2, status: running}\n  - "
+                        "{at_tick: 3, status: success}\n");
   INFO(r.str());
   CHECK(r.passed());
 }
 
-TEST_CASE("a Lua mock returning something else fails its node and is traced", "[scenario][mock][lua]") {
-  auto r = support::run(kPass + "mocks:\n  - {skill: Pass, result: \"'maybe'\"}\n  - {skill: Shoot, result: [FAILURE]}\n"
-                        "expect:\n  - {at_end: {status: success}}\n");
+TEST_CASE("a Lua mock returning something else fails its node and is traced",
+          "[scenario][mock][lua]") {
+  auto r = support::run(
+      kPass +
+      "mocks:\n  - {skill: Pass, result: \"'maybe'\"}\n  - {skill: Shoot, result: [FAILURE]}\n"
+      "expect:\n  - {at_end: {status: success}}\n");
   REQUIRE(r.failures.size() == 1);
   bool traced = false;
-  for (const auto& e : r.failures[0].recent) traced |= e.find("returned 'maybe'") != std::string::npos;
+  for (const auto& e : r.failures[0].recent)
+    traced |= e.find("returned 'maybe'") != std::string::npos;
   CHECK(traced);
 }
 
@@ -83,7 +97,8 @@ TEST_CASE("the same scenario gives the same result every run", "[scenario][deter
   CHECK(a.str() == b.str());
   CHECK(a.str() == c.str());
   REQUIRE(a.calls["Kick"].size() == b.calls["Kick"].size());
-  for (std::size_t i = 0; i < a.calls["Kick"].size(); ++i) CHECK(a.calls["Kick"][i].tick == c.calls["Kick"][i].tick);
+  for (std::size_t i = 0; i < a.calls["Kick"].size(); ++i)
+    CHECK(a.calls["Kick"][i].tick == c.calls["Kick"][i].tick);
 }
 
 TEST_CASE("JUnit XML has one testcase per scenario and the failure text", "[scenario][junit]") {
@@ -96,7 +111,8 @@ TEST_CASE("JUnit XML has one testcase per scenario and the failure text", "[scen
   std::ostringstream out;
   writeJUnit({pass, fail, error}, out);
   const std::string xml = out.str();
-  CHECK(xml.find("<testsuite name=\"libero scenarios\" tests=\"3\" failures=\"1\" errors=\"1\"") != std::string::npos);
+  CHECK(xml.find("<testsuite name=\"libero scenarios\" tests=\"3\" failures=\"1\" errors=\"1\"") !=
+        std::string::npos);
   CHECK(xml.find("<testcase classname=\"" + pass.file + "\" name=\"t\"") != std::string::npos);
   CHECK(xml.find("<failure message=\"at the end: root returns SUCCESS\">") != std::string::npos);
   CHECK(xml.find("name=\"broken &lt;x&gt;\"") != std::string::npos);
@@ -105,7 +121,8 @@ TEST_CASE("JUnit XML has one testcase per scenario and the failure text", "[scen
 }
 
 TEST_CASE("coverage lists what no tick reached", "[scenario][coverage]") {
-  auto r = support::run(support::striker("{self: [0, 0, 0], ball: [2, 0]}", "  - {status: running}\n"));
+  auto r =
+      support::run(support::striker("{self: [0, 0, 0], ball: [2, 0]}", "  - {status: running}\n"));
   auto unreached = r.coverage.unreached();
   auto has = [&](const std::string& s) {
     for (const auto& u : unreached)

@@ -39,9 +39,10 @@ mocks:
   - {skill: SearchBall, result: [RUNNING], motion: {velocity: [0, 0, 0.8]}}
 )";
 
-inline std::string striker(const std::string& world, const std::string& expect, const std::string& extra = {}) {
-  return "scenario: t\nrun: {behavior: trees/striker_mini.xml}\nduration: 1\n" + extra + "world: " + world + "\n" +
-         kStrikerMocks + "expect:\n" + expect;
+inline std::string striker(const std::string& world, const std::string& expect,
+                           const std::string& extra = {}) {
+  return "scenario: t\nrun: {behavior: trees/striker_mini.xml}\nduration: 1\n" + extra +
+         "world: " + world + "\n" + kStrikerMocks + "expect:\n" + expect;
 }
 
 }  // namespace libero::testing::support
