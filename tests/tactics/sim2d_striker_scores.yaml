@@ -10,7 +10,7 @@ world:
   ball: [2.5, 0.0]
   opponents: [[4.4, 1.2, 3.14]]
 mocks:
-  - {skill: BallInRange, kind: condition, result: "ball_distance < distance and 'success' or 'failure'"}
+  - {skill: BallInRange, kind: condition, result: "ball_seen and ball_distance < distance and 'success' or 'failure'"}
   - {skill: BallSeen, kind: condition, result: "ball_age < 1 and 'success' or 'failure'"}
   - {skill: Kick, result: [RUNNING, SUCCESS], motion: {kick: goal, strength: 0.9}}
   - {skill: ApproachBall, result: [RUNNING], motion: {walk_to: ball}}

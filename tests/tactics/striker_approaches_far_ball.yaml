@@ -5,7 +5,7 @@ world:
   self: [0.0, 0.0, 0.0]
   ball: [2.0, 0.5]
 mocks:
-  - {skill: BallInRange, kind: condition, result: "ball_distance < distance and 'success' or 'failure'"}
+  - {skill: BallInRange, kind: condition, result: "ball_seen and ball_distance < distance and 'success' or 'failure'"}
   - {skill: BallSeen, kind: condition, result: "ball_seen and 'success' or 'failure'"}
   - {skill: Kick, result: [SUCCESS], motion: {kick: goal}}
   - {skill: ApproachBall, result: [RUNNING], motion: {walk_to: ball}}

@@ -7,7 +7,7 @@ world:
 script:
   - {at: 1.0, set: {ball_seen: false}}
 mocks:
-  - {skill: BallInRange, kind: condition, result: "ball_distance < distance and 'success' or 'failure'"}
+  - {skill: BallInRange, kind: condition, result: "ball_seen and ball_distance < distance and 'success' or 'failure'"}
   - {skill: BallSeen, kind: condition, result: "ball_seen and 'success' or 'failure'"}
   - {skill: Kick, result: [SUCCESS]}
   - {skill: ApproachBall, result: [RUNNING], motion: {walk_to: ball}}

@@ -6,7 +6,7 @@ world:
   ball: [2.8, 0.0]
   opponents: [[3.5, 0.5, 3.14]]
 mocks:
-  - {skill: BallInRange, kind: condition, result: "ball_distance < distance and 'success' or 'failure'"}
+  - {skill: BallInRange, kind: condition, result: "ball_seen and ball_distance < distance and 'success' or 'failure'"}
   - {skill: BallSeen, kind: condition, result: "ball_seen and 'success' or 'failure'"}
   - {skill: Kick, result: [RUNNING, RUNNING, SUCCESS], motion: {kick: goal}}
   - {skill: ApproachBall, result: [RUNNING], motion: {walk_to: ball}}

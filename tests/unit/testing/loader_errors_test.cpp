@@ -57,8 +57,8 @@ TEST_CASE("a state machine or state that does not exist is an error", "[scenario
       "TrackBall}\n"
       "  - {skill: GetUp}\n";
   auto e =
-      firstError(head + "  - {at_end: {state: {machine: Goalie, is: goodPosition}}}\n" + mocks);
-  CHECK(e.rfind("test.yaml:4:44: error: state machine 'Goalie' has no state 'goodPosition'", 0) ==
+      firstError(head + "  - {at_end: {state: {machine: Goalie, is: goodPoss}}}\n" + mocks);
+  CHECK(e.rfind("test.yaml:4:44: error: state machine 'Goalie' has no state 'goodPoss'", 0) ==
         0);
   CHECK(e.find("did you mean 'goodPos'?") != std::string::npos);
   e = firstError(head + "  - {at_end: {state: {machine: Keeper, is: goodPos}}}\n" + mocks);

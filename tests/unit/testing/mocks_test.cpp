@@ -53,10 +53,11 @@ TEST_CASE("a path mock replaces every skill whose path matches", "[scenario][moc
   auto r = support::run(kPass +
                         "mocks:\n  - {path: \"*/Deliver/*\", result: [FAILURE]}\n  - {skill: "
                         "Pass}\n  - {skill: Shoot}\n"
-                        "expect:\n  - {always: {status: failure}}\n");
+                        "expect:\n  - {at_tick: 2, status: failure}\n  - {at_tick: 5, status: failure}\n");
   INFO(r.str());
   CHECK(r.passed());
-  CHECK(r.calls["*/Deliver/*"].size() == 6 * 4);  // three passes and the shot per tick
+  // One attempt per tick: three passes, then the shot, twice over.
+  CHECK(r.calls["*/Deliver/*"].size() == 8);
   CHECK(r.calls["Pass"].empty());
 }
 

@@ -32,7 +32,7 @@ inline ScenarioResult run(const std::string& text) {
 // The striker_mini mocks: BallInRange/BallSeen from the world, Kick kicks at the goal.
 inline const char* kStrikerMocks = R"(
 mocks:
-  - {skill: BallInRange, kind: condition, result: "ball_distance < distance and 'success' or 'failure'"}
+  - {skill: BallInRange, kind: condition, result: "ball_seen and ball_distance < distance and 'success' or 'failure'"}
   - {skill: BallSeen, kind: condition, result: "ball_seen and 'success' or 'failure'"}
   - {skill: Kick, result: [RUNNING, SUCCESS], motion: {kick: goal}}
   - {skill: ApproachBall, result: [RUNNING], motion: {walk_to: ball}}
