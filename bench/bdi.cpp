@@ -9,26 +9,11 @@
 
 #include "bdi/arbitrator.hpp"
 
-#include <atomic>
+#include "support/alloc_counter.hpp"
+
 #include <cstdio>
-#include <cstdlib>
 #include <map>
-#include <new>
 #include <set>
-
-namespace {
-std::atomic<long> gAllocations{0};
-}  // namespace
-
-// Counting replacement of the global allocation functions (GCC cannot see that these pair up).
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -104,13 +89,13 @@ struct Setup {
 
 void BM_PriorityArbitrator(benchmark::State& state) {
   Setup s(static_cast<int>(state.range(0)));
-  const long before = gAllocations.load();
+  const bench::HeapCount heap;
   for (auto _ : state) {
     benchmark::DoNotOptimize(s.root->tick(s.ctx));
     ++s.ctx.cycle;
   }
   state.counters["allocs_per_tick"] =
-      static_cast<double>(gAllocations.load() - before) / static_cast<double>(state.iterations());
+      static_cast<double>(heap.allocations()) / static_cast<double>(state.iterations());
   if (s.root->detail() != "Last") state.SkipWithError("wrong intention");
 }
 

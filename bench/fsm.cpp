@@ -8,24 +8,10 @@
 #include <libero/loader.hpp>
 #include <libero/program.hpp>
 
-#include <atomic>
+#include "support/alloc_counter.hpp"
+
+#include <cstdio>
 #include <cstdlib>
-#include <new>
-
-namespace {
-std::atomic<long> gAllocations{0};
-}
-
-// GCC 12 sees malloc/free inside replaced operators as a mismatch (it is the replacement).
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t n) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace libero;
 
@@ -181,14 +167,14 @@ struct Robot {
 void run(benchmark::State& state, const char* xml) {
   Robot robot(xml);
   for (int i = 0; i < 2000; ++i) robot.cycle();  // warm-up: every state visited, strings sized
-  const long before = gAllocations.load();
+  const bench::HeapCount heap;
   long cycles = 0;
   for (auto _ : state) {
     robot.cycle();
     ++cycles;
   }
   state.counters["allocs_per_cycle"] =
-      static_cast<double>(gAllocations.load() - before) / static_cast<double>(cycles);
+      static_cast<double>(heap.allocations()) / static_cast<double>(cycles);
   state.SetItemsProcessed(cycles);
 }
 

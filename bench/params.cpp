@@ -1,7 +1,6 @@
 // Parameter composition per robot per tick: 50 parameters, 10 active tuners (director flags
 // included). Baseline in the same run: composing the same 50 parameters with no tactics (the
 // default and role layers only). Every benchmark reports allocations per tick.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc/free behind new/delete below
 #include <libero/tactics.hpp>
 #include <libero/world_keys.hpp>
 
@@ -9,37 +8,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-#include <string>
+#include "support/alloc_counter.hpp"
 
-namespace {
-std::atomic<long> allocations{0};
-}  // namespace
-// Every form of new and delete is replaced, so that each allocation is freed by its pair.
-namespace {
-void* allocate(std::size_t n) noexcept {
-  ++allocations;
-  return std::malloc(n ? n : 1);
-}
-}  // namespace
-void* operator new(std::size_t n) {
-  if (void* p = allocate(n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  if (void* p = allocate(n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return allocate(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return allocate(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+#include <string>
 
 namespace {
 
@@ -121,14 +92,14 @@ void run(benchmark::State& state, int perTuner, bool lua) {
     state.SkipWithError(error.c_str());
     return;
   }
-  long before = allocations;
+  const bench::HeapCount heap;
   double t = 0;
   for (auto _ : state) {
     r.ctx.time = t += 0.01;
     r.composer->compose(r.ctx, r.values);
     benchmark::DoNotOptimize(r.values.value(0));
   }
-  state.counters["allocs_per_tick"] = benchmark::Counter(static_cast<double>(allocations - before),
+  state.counters["allocs_per_tick"] = benchmark::Counter(static_cast<double>(heap.allocations()),
                                                          benchmark::Counter::kAvgIterations);
 }
 

@@ -8,27 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-namespace {
-
-std::atomic<std::uint64_t> gNews{0};
-
-}  // namespace
-
-// Replacing the global operator new/delete with malloc/free is the documented way to count
-// allocations; GCC 12 still warns that free() is given new's pointer once both are inlined.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t n) {
-  gNews.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/alloc_counter.hpp"
 
 namespace {
 
@@ -94,14 +74,15 @@ class CppCondition final : public Expression {
 // and reports allocations per evaluation.
 template <class F>
 void measure(benchmark::State& state, Robot& r, F f) {
-  const std::uint64_t news = gNews.load(), luas = script::luaAllocationCount();
+  const bench::HeapCount heap;
+  const std::uint64_t luas = script::luaAllocationCount();
   std::uint64_t n = 0;
   for (auto _ : state) {
     if ((++n & 63) == 0) r.bb.set<bool>(r.hasBall, (n & 64) != 0);
     benchmark::DoNotOptimize(f());
   }
   const double iters = static_cast<double>(state.iterations());
-  state.counters["heap_allocs_per_eval"] = static_cast<double>(gNews.load() - news) / iters;
+  state.counters["heap_allocs_per_eval"] = static_cast<double>(heap.allocations()) / iters;
   state.counters["lua_allocs_per_eval"] =
       static_cast<double>(script::luaAllocationCount() - luas) / iters;
 }

@@ -9,43 +9,23 @@
 #include <libero/program.hpp>
 #include <libero/registry.hpp>
 
+#include "support/alloc_counter.hpp"
+
 #include <malloc.h>
-#include <atomic>
 #include <cstdlib>
-#include <new>
 #include <string>
 #include <vector>
-
-// ---- heap accounting ------------------------------------------------------------------------
-// Replacing the global operator new/delete with malloc/free is correct; GCC's inliner pairs the
-// replaced operators with std::allocator calls and warns wrongly, so the warning is off here.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::atomic<std::size_t> gAllocs{0};
-std::atomic<std::size_t> gBytes{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  gAllocs.fetch_add(1, std::memory_order_relaxed);
-  gBytes.fetch_add(n, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
 using namespace libero;
 
+// Allocations and bytes asked of operator new, and bytes live in malloc, since construction.
 struct HeapDelta {
-  std::size_t allocs0 = gAllocs.load(), bytes0 = gBytes.load();
+  bench::HeapCount count;
   std::size_t live0 = mallinfo2().uordblks;
-  std::size_t allocs() const { return gAllocs.load() - allocs0; }
-  std::size_t bytes() const { return gBytes.load() - bytes0; }
+  std::size_t allocs() const { return count.allocations(); }
+  std::size_t bytes() const { return count.bytes(); }
   std::size_t live() const { return mallinfo2().uordblks - live0; }
 };
 
