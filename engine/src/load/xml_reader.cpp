@@ -5,6 +5,7 @@
 
 #include "load/text_position.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace libero {
@@ -74,15 +75,24 @@ class XmlReader {
       diag_.error(def.where, "nesting deeper than " + std::to_string(kMaxDepth) + " levels");
       return def;
     }
+    std::size_t attributes = 0, children = 0;
+    for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) ++attributes;
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling())
+      if (c.type() == pugi::node_element) ++children;
+    def.attributes.reserve(attributes);
+    def.children.reserve(children);
+    // Attributes come in document order: each one's name is searched from where the previous
+    // one was found, so the start tag is scanned once, not once per attribute.
+    std::size_t from = static_cast<std::size_t>(std::max<std::ptrdiff_t>(n.offset_debug(), 0));
     for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute())
-      def.attributes.push_back({a.name(), a.value(), where(n, a)});
+      def.attributes.push_back({a.name(), a.value(), where(n, a, from)});
     for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling())
       if (c.type() == pugi::node_element) def.children.push_back(element(c, depth + 1));
     // Port descriptions in a TreeNodesModel are the element's text.
-    if (def.children.empty() && !def.attribute("description")) {
+    if (children == 0 && (def.tag == "input_port" || def.tag == "output_port" || def.tag == "inout_port") &&
+        !def.attribute("description")) {
       std::string text = n.text().get();
-      if (!text.empty() && (def.tag == "input_port" || def.tag == "output_port" || def.tag == "inout_port"))
-        def.attributes.push_back({"description", text, def.where});
+      if (!text.empty()) def.attributes.push_back({"description", text, def.where});
     }
     return def;
   }
@@ -93,11 +103,18 @@ class XmlReader {
   // pugixml keeps no attribute offsets: find `name=` inside the element's start tag, outside
   // quoted values.
   SourceLocation where(pugi::xml_node n, pugi::xml_attribute a) const {
+    std::size_t from = static_cast<std::size_t>(std::max<std::ptrdiff_t>(n.offset_debug(), 0));
+    return where(n, a, from);
+  }
+
+  // The same, searching from `from` (outside a quoted value, inside the start tag); on success
+  // `from` moves past the name found, for the next attribute.
+  SourceLocation where(pugi::xml_node n, pugi::xml_attribute a, std::size_t& from) const {
     std::ptrdiff_t start = n.offset_debug();
     if (start < 0) return pos_.at(-1);
     const std::size_t nameLen = std::strlen(a.name());
     char quote = 0;
-    for (std::size_t i = static_cast<std::size_t>(start); i < text_.size(); ++i) {
+    for (std::size_t i = std::max(from, static_cast<std::size_t>(start)); i < text_.size(); ++i) {
       char c = text_[i];
       if (quote) {
         if (c == quote) quote = 0;
@@ -111,7 +128,10 @@ class XmlReader {
       if (!std::isspace(static_cast<unsigned char>(text_[i - 1])) || text_.compare(i, nameLen, a.name()) != 0) continue;
       std::size_t j = i + nameLen;
       while (j < text_.size() && std::isspace(static_cast<unsigned char>(text_[j]))) ++j;
-      if (j < text_.size() && text_[j] == '=') return pos_.at(static_cast<std::ptrdiff_t>(i));
+      if (j < text_.size() && text_[j] == '=') {
+        from = j;
+        return pos_.at(static_cast<std::ptrdiff_t>(i));
+      }
     }
     return where(n);
   }
