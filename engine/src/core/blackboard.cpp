@@ -14,12 +14,11 @@ std::string_view toString(Scope s) {
 }
 
 SlotId BlackboardSchema::declare(const std::string& key, ValueType type, Scope scope) {
-  auto it = byKey_.find(key);
-  if (it == byKey_.end()) {
-    SlotId id = static_cast<SlotId>(slots_.size());
+  // One hash for a new key and for a known one (the builder declares every bound port).
+  auto [it, inserted] = byKey_.try_emplace(key, static_cast<SlotId>(slots_.size()));
+  if (inserted) {
     slots_.push_back({key, type, scope, {}});
-    byKey_.emplace(key, id);
-    return id;
+    return it->second;
   }
   SlotInfo& s = slots_[it->second];
   if (type == ValueType::Any || s.type == type) return it->second;

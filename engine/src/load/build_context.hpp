@@ -65,6 +65,13 @@ class BuildContext {
     return raw;
   }
 
+  // Runs `f` once the whole program is compiled (deferred scripts too), before the build
+  // returns: for decisions that need the whole program, such as isReferenced.
+  virtual void whenBuilt(std::function<void()> f) = 0;
+  // Whether a port binding, a script or a key() call of this program refers to `slot`. Complete
+  // only in whenBuilt; localKey declarations do not count.
+  virtual bool isReferenced(SlotId slot) const = 0;
+
   // Blackboard: the slot of `key` in the current scope, created if needed, with type checks
   // reported at `where`. kNoSlot after a diagnostic.
   virtual SlotId key(const std::string& key, ValueType type, const SourceLocation& where) = 0;

@@ -3,6 +3,7 @@
 #include "load/builder_impl.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 namespace libero {
@@ -53,19 +54,32 @@ Builder::Builder(const Registry& registry, BlackboardSchema& schema, ParamTable&
 
 void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id, const std::string& path) {
   spec.info.id = id;
-  spec.info.name = def.attributeOr("name", id);
+  const AttributeDef* name = def.attribute("name");
+  spec.info.name = name ? name->value : id;
   spec.info.path = path;
   spec.info.where = def.where;
   std::uint64_t h = fnv(1469598103934665603ull, def.tag);
-  // Attributes in name order, so that reordering them does not change the fingerprint.
-  std::vector<const AttributeDef*> attrs;
-  attrs.reserve(def.attributes.size());
-  for (const auto& a : def.attributes) attrs.push_back(&a);
-  std::sort(attrs.begin(), attrs.end(), [](const AttributeDef* a, const AttributeDef* b) {
+  // Attributes in name order, so that reordering them does not change the fingerprint. Most
+  // elements have a handful: sorted on the stack, without an allocation.
+  auto before = [](const AttributeDef* a, const AttributeDef* b) {
     return a->name != b->name ? a->name < b->name : a->value < b->value;
-  });
-  for (const AttributeDef* a : attrs) h = fnv(fnv(h, a->name), a->value);
-  for (const auto& c : def.children) h = fnv(fnv(h, c.tag), c.attributeOr("name"));
+  };
+  constexpr std::size_t kInline = 16;
+  const std::size_t n = def.attributes.size();
+  const AttributeDef* inlineAttrs[kInline];
+  std::vector<const AttributeDef*> heapAttrs;
+  const AttributeDef** attrs = inlineAttrs;
+  if (n > kInline) {
+    heapAttrs.resize(n);
+    attrs = heapAttrs.data();
+  }
+  for (std::size_t i = 0; i < n; ++i) attrs[i] = &def.attributes[i];
+  std::sort(attrs, attrs + n, before);
+  for (std::size_t i = 0; i < n; ++i) h = fnv(fnv(h, attrs[i]->name), attrs[i]->value);
+  for (const auto& c : def.children) {
+    const AttributeDef* childName = c.attribute("name");
+    h = fnv(fnv(h, c.tag), childName ? std::string_view(childName->value) : std::string_view());
+  }
   spec.info.fingerprint = h;
 }
 
@@ -87,6 +101,16 @@ static std::string_view instanceName(const NodeDef& d) {
   return tag;
 }
 
+// `name`, or `name#k` when k-1 earlier siblings share the name.
+static std::string joinPath(const std::string& parentPath, std::string_view name, int ordinal) {
+  std::string path;
+  path.reserve(parentPath.size() + 1 + name.size() + 4);
+  if (!parentPath.empty()) path.append(parentPath).push_back('/');
+  path.append(name);
+  if (ordinal > 0) path.append("#").append(std::to_string(ordinal));
+  return path;
+}
+
 std::string Builder::childPath(const std::string& parentPath, const std::vector<NodeDef>& siblings,
                                std::size_t i) const {
   const std::string_view name = instanceName(siblings[i]);
@@ -97,12 +121,29 @@ std::string Builder::childPath(const std::string& parentPath, const std::vector<
       if (j < i) ++before;
     }
   }
-  std::string path;
-  path.reserve(parentPath.size() + 1 + name.size() + 4);
-  if (!parentPath.empty()) path.append(parentPath).push_back('/');
-  path.append(name);
-  if (same > 1) path += "#" + std::to_string(before + 1);
-  return path;
+  return joinPath(parentPath, name, same > 1 ? before + 1 : 0);
+}
+
+// All children's paths at once: each sibling's name is computed once, not once per child
+// (childPath(i) for every i is quadratic in the instance-name lookups).
+std::vector<std::string> Builder::childPaths(const std::string& parentPath,
+                                             const std::vector<NodeDef>& siblings) const {
+  const std::size_t n = siblings.size();
+  std::vector<std::string_view> names(n);
+  for (std::size_t j = 0; j < n; ++j) names[j] = instanceName(siblings[j]);
+  std::vector<std::string> paths;
+  paths.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    int same = 0, before = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (names[j] == names[i]) {
+        ++same;
+        if (j < i) ++before;
+      }
+    }
+    paths.push_back(joinPath(parentPath, names[i], same > 1 ? before + 1 : 0));
+  }
+  return paths;
 }
 
 // ---- documents ------------------------------------------------------------------------------
@@ -209,8 +250,10 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
       diag_.error(def.where, "parameter '" + p.name + "' of " + id + " clashes in type with another declaration");
   }
   hooks(def, spec->hooks);
+  const std::vector<std::string> paths = childPaths(path, def.children);
+  spec->children.reserve(def.children.size());
   for (std::size_t i = 0; i < def.children.size(); ++i) {
-    if (const NodeSpec* c = compileNode(def.children[i], childPath(path, def.children, i))) spec->children.push_back(c);
+    if (const NodeSpec* c = compileNode(def.children[i], paths[i])) spec->children.push_back(c);
   }
   return spec;
 }
@@ -290,13 +333,15 @@ SlotId Builder::declareChecked(const std::string& qualified, ValueType type, Sco
   SlotId id = schema_.declare(qualified, type, scope);
   if (id == kNoSlot) {
     SlotId existing = schema_.find(qualified);
-    auto first = firstUse_.find(existing);
+    const bool known = existing < firstUse_.size() && firstUse_[existing];
     diag_.error(where, "blackboard entry '" + qualified + "' is used here as " + std::string(toString(type)) +
                            " but it is a " + std::string(toString(schema_.info(existing).type)) + " entry",
-                first != firstUse_.end() ? "first declared at " + first->second.str() : std::string());
+                known ? "first declared at " + firstUse_[existing]->str() : std::string());
     return kNoSlot;
   }
-  firstUse_.try_emplace(id, where);  // try_emplace: no SourceLocation copy for known slots
+  // Indexed by slot: a map node per bound key was a large part of the build.
+  if (id >= firstUse_.size()) firstUse_.resize(std::max<std::size_t>(id + 1, schema_.size()));
+  if (!firstUse_[id]) firstUse_[id] = where;
   return id;
 }
 
@@ -312,9 +357,8 @@ SlotId Builder::resolve(std::size_t level, std::string key, ValueType type, cons
       return create ? declareChecked(local, type, Scope::Subtree, where) : schema_.find(local);
     }
     if (level == 0) {
-      SlotId existing = schema_.find(key);
-      if (existing != kNoSlot) return create ? declareChecked(key, type, schema_.info(existing).scope, where) : existing;
-      return create ? declareChecked(key, type, Scope::Role, where) : kNoSlot;
+      // declare keeps an existing key's scope: one hash lookup, not a find and a declare.
+      return create ? declareChecked(key, type, Scope::Role, where) : schema_.find(key);
     }
     std::string local = f.prefix + "/" + key;
     auto r = f.remaps.find(key);
@@ -370,7 +414,15 @@ SlotId Builder::literalSlot(const std::string& local, const Remap& remap, ValueT
 }
 
 SlotId Builder::key(const std::string& k, ValueType type, const SourceLocation& where) {
-  return resolve(scopes_.size() - 1, k, type, where, true);
+  const SlotId slot = resolve(scopes_.size() - 1, k, type, where, true);
+  markReferenced(slot);
+  return slot;
+}
+
+void Builder::markReferenced(SlotId slot) {
+  if (slot == kNoSlot) return;
+  if (slot >= referenced_.size()) referenced_.resize(std::max<std::size_t>(slot + 1, schema_.size()));
+  referenced_[slot] = true;
 }
 
 SlotId Builder::localKey(const std::string& k, ValueType type, const SourceLocation& where) {

@@ -3,6 +3,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -24,6 +25,8 @@ class Builder final : public BuildContext {
   const NodeSpec* compileNode(const NodeDef& def, const std::string& path) override;
   std::string childPath(const std::string& parentPath, const std::vector<NodeDef>& siblings,
                         std::size_t i) const override;
+  // childPath for every sibling at once (linear in the instance-name lookups).
+  std::vector<std::string> childPaths(const std::string& parentPath, const std::vector<NodeDef>& siblings) const;
   const NodeSpec* compileReference(const std::string& id, const NodeDef& callSite, const std::string& path) override;
   const NodeDef* definition(const std::string& id) const override;
   SlotId key(const std::string& key, ValueType type, const SourceLocation& where) override;
@@ -35,6 +38,8 @@ class Builder final : public BuildContext {
   void expression(const std::string& text, const SourceLocation& where, ExpressionUse use,
                   const Expression** target) override;
   void hooks(const NodeDef& def, NodeHooks& hooks) override;
+  void whenBuilt(std::function<void()> f) override { whenBuilt_.push_back(std::move(f)); }
+  bool isReferenced(SlotId slot) const override { return slot < referenced_.size() && referenced_[slot]; }
 
  protected:
   void fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id, const std::string& path) override;
@@ -75,8 +80,11 @@ class Builder final : public BuildContext {
   std::map<std::string, const NodeDef*> models_;
   std::vector<ScopeFrame> scopes_;
   std::vector<std::string> stack_;  // definitions being compiled, for cycle detection
-  std::map<SlotId, SourceLocation> firstUse_;
+  std::vector<std::optional<SourceLocation>> firstUse_;  // by SlotId: where the build first used it
   std::vector<PendingExpression> pending_;
+  std::vector<bool> referenced_;  // by SlotId: see isReferenced
+  std::vector<std::function<void()>> whenBuilt_;
+  void markReferenced(SlotId slot);
 };
 
 }  // namespace libero

@@ -49,13 +49,14 @@ std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const 
     b.direction = port.direction;
     b.type = port.type;
     const AttributeDef* attr = def.attribute(port.name);
-    std::string text;
-    SourceLocation where = def.where;
+    // References, not copies: this runs for every port of every node.
+    const std::string* textPtr = nullptr;
+    const SourceLocation* wherePtr = &def.where;
     if (attr) {
-      text = attr->value;
-      where = attr->where;
+      textPtr = &attr->value;
+      wherePtr = &attr->where;
     } else if (port.defaultValue) {
-      text = *port.defaultValue;
+      textPtr = &*port.defaultValue;
     } else {
       diag_.error(def.where, "'" + manifest.id + "' is missing the required port '" + port.name + "' (" +
                                  std::string(toString(port.type)) + ")",
@@ -63,6 +64,8 @@ std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const 
       out.push_back(std::move(b));
       continue;
     }
+    const std::string& text = *textPtr;
+    const SourceLocation& where = *wherePtr;
     if (auto k = referencedKey(text, port.name)) {
       if (k->empty()) {
         diag_.error(where, "empty blackboard reference in port '" + port.name + "'");
@@ -119,6 +122,10 @@ void Builder::hooks(const NodeDef& def, NodeHooks& h) {
                       {"_onFailure", &h.onFailure, ExpressionUse::Script},
                       {"_onHalted", &h.onHalted, ExpressionUse::Script},
                       {"_post", &h.post, ExpressionUse::Script}};
+  // Hook attributes start with '_': most elements have none, and skip the eight lookups.
+  if (std::none_of(def.attributes.begin(), def.attributes.end(),
+                   [](const AttributeDef& a) { return !a.name.empty() && a.name[0] == '_'; }))
+    return;
   for (const Hook& hook : all) {
     if (const AttributeDef* a = def.attribute(hook.name)) {
       if (a->value.empty()) {
@@ -157,6 +164,7 @@ void Builder::compilePending() {
         ok = false;
         return;
       }
+      markReferenced(slot);
       r.slot = slot;
       r.type = schema_.info(slot).type;
       resolved.push_back(r);
@@ -204,6 +212,8 @@ std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
   data_->mainId = main;
   data_->root = compileReference(main, *def, main);
   compilePending();
+  for (auto& f : whenBuilt_) f();
+  whenBuilt_.clear();
   if (!diag_.empty() || !data_->root) return nullptr;
   // Node table in pre-order of the main behaviour.
   std::uint32_t index = 0;
