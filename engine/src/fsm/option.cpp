@@ -33,7 +33,11 @@ std::unique_ptr<Behavior> OptionSpec::create(const Instantiator& in) const {
 }
 
 Option::Option(const OptionSpec& spec, std::vector<std::unique_ptr<Behavior>> children)
-    : Behavior(spec.info), spec_(&spec), arguments_(spec.arguments.size()), state_(spec.initial) {
+    : Behavior(spec.info),
+      spec_(&spec),
+      arguments_(spec.arguments.size()),
+      copied_(spec.arguments.size()),
+      state_(spec.initial) {
   children_ = std::move(children);
   for (const auto& c : children_) sticky_.push_back(isSticky(*c));
 }
@@ -58,14 +62,7 @@ Status Option::onTick(TickContext& ctx) {
   if (!recent(lastActive_, ctx.cycle)) activate(ctx, called);
   if (!called) lastAction_ = Status::Idle;
 
-  for (std::size_t i = 0; i < arguments_.size(); ++i) {
-    const ArgumentSpec& a = spec_->arguments[i];
-    if (a.source != kNoSlot && ctx.bb().has(a.source))
-      arguments_[i] = ctx.bb().value(a.source);
-    else
-      arguments_[i] = a.fallback;
-    ctx.bb().setValue(a.local, arguments_[i]);
-  }
+  copyArguments(ctx.bb());
   publishBuiltins(ctx);
 
   // At most one transition per call; any goto of the common transition skips the state's own.
@@ -77,6 +74,27 @@ Status Option::onTick(TickContext& ctx) {
   lastCalled_ = ctx.cycle;
   if (!(fromSelect_ && stateKind() == StateKind::Initial)) lastActive_ = ctx.cycle;
   return statusOf(stateKind());
+}
+
+// Arguments are copied by value on every call: from the source slot when it holds a value, else
+// the default. A copy is skipped when neither the source nor the local slot was written since
+// the last one (same blackboard): it would write the same value.
+void Option::copyArguments(Blackboard& bb) {
+  const bool fresh = copiedInto_ != &bb;
+  copiedInto_ = &bb;
+  for (std::size_t i = 0; i < arguments_.size(); ++i) {
+    const ArgumentSpec& a = spec_->arguments[i];
+    ArgumentCopy& c = copied_[i];
+    const std::uint32_t sourceWrites = a.source != kNoSlot ? bb.writeCount(a.source) : 0;
+    if (!fresh && c.sourceWrites == sourceWrites && c.localWrites == bb.writeCount(a.local))
+      continue;
+    if (a.source != kNoSlot && bb.has(a.source))
+      arguments_[i] = bb.value(a.source);
+    else
+      arguments_[i] = a.fallback;
+    bb.setValue(a.local, arguments_[i]);
+    c = {sourceWrites, bb.writeCount(a.local)};
+  }
 }
 
 // The first call after a cycle without a call: restart in the initial state with fresh times,
@@ -94,10 +112,10 @@ void Option::activate(TickContext& ctx, bool calledRecently) {
 void Option::publishBuiltins(TickContext& ctx) const {
   const BuiltinSlots& b = spec_->builtins;
   Blackboard& bb = ctx.bb();
-  bb.set(b.stateTime, double(ctx.time - stateStart_));
-  bb.set(b.optionTime, double(ctx.time - optionStart_));
-  bb.set(b.actionDone, bool(lastAction_ == Status::Success));
-  bb.set(b.actionAborted, bool(lastAction_ == Status::Failure));
+  if (b.writeStateTime) bb.set(b.stateTime, double(ctx.time - stateStart_));
+  if (b.writeOptionTime) bb.set(b.optionTime, double(ctx.time - optionStart_));
+  if (b.writeActionDone) bb.set(b.actionDone, bool(lastAction_ == Status::Success));
+  if (b.writeActionAborted) bb.set(b.actionAborted, bool(lastAction_ == Status::Failure));
 }
 
 const GotoSpec* Option::firstMatch(const std::vector<GotoSpec>& gotos, TickContext& ctx) {
@@ -139,7 +157,7 @@ void Option::enter(const GotoSpec& g, TickContext& ctx) {
     ctx.trace->transition(info(), state().name, spec_->states[g.target].name, g.reason);
   state_ = g.target;
   stateStart_ = ctx.time;
-  ctx.bb().set(spec_->builtins.stateTime, 0.0);
+  if (spec_->builtins.writeStateTime) ctx.bb().set(spec_->builtins.stateTime, 0.0);
 }
 
 void Option::stopAction(TickContext& ctx) {

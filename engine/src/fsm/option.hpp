@@ -48,9 +48,19 @@ class Option final : public Behavior {
   void stopAction(TickContext& ctx);
   void runAction(TickContext& ctx);
 
+  void copyArguments(Blackboard& bb);
+
+  // The write counters of an argument's source and local slot when it was last copied: while
+  // neither changed, the copy would write the same value again, and is skipped.
+  struct ArgumentCopy {
+    std::uint32_t sourceWrites = 0, localWrites = 0;
+  };
+
   const OptionSpec* spec_;
   std::vector<bool> sticky_;  // per child: an option or SelectOption
   std::vector<Value> arguments_;
+  std::vector<ArgumentCopy> copied_;
+  const Blackboard* copiedInto_ = nullptr;  // the blackboard copied_ refers to (none yet)
   std::uint32_t state_;
   double optionStart_ = 0, stateStart_ = 0, lastNow_ = 0;
   std::uint64_t lastCalled_ = kNever;  // CABSL's lastSelectFrame

@@ -62,6 +62,11 @@ struct VariableSpec {
 
 struct BuiltinSlots {
   SlotId stateTime = kNoSlot, optionTime = kNoSlot, actionDone = kNoSlot, actionAborted = kNoSlot;
+  // Which of them the option writes each call: only those the program reads (a port, a script
+  // or a call argument refers to them). Native conditions (`state_time > 2`) read the option's
+  // clock directly, so a machine whose conditions are all native writes none.
+  bool writeStateTime = true, writeOptionTime = true, writeActionDone = true,
+       writeActionAborted = true;
 };
 
 struct OptionSpec : NodeSpec {

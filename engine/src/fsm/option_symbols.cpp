@@ -133,6 +133,13 @@ void OptionCompiler::declareLocals() {
   b.optionTime = ctx_.localKey("option_time", ValueType::Double, def_.where);
   b.actionDone = ctx_.localKey("action_done", ValueType::Bool, def_.where);
   b.actionAborted = ctx_.localKey("action_aborted", ValueType::Bool, def_.where);
+  // Readers are known once the whole program is compiled (scripts are compiled last).
+  ctx_.whenBuilt([&b, &ctx = ctx_] {
+    b.writeStateTime = ctx.isReferenced(b.stateTime);
+    b.writeOptionTime = ctx.isReferenced(b.optionTime);
+    b.writeActionDone = ctx.isReferenced(b.actionDone);
+    b.writeActionAborted = ctx.isReferenced(b.actionAborted);
+  });
 
   for (std::size_t i = 0; i < arguments_.size(); ++i) {
     ArgumentSpec& a = spec_->arguments[i];
