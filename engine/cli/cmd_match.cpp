@@ -1,6 +1,8 @@
 // `libero match`: the shipped team against the baseline on the sim2d simulator, with a
 // progress line, statistics at the end, and optionally a video and a snapshot.
+#include <libero/control.hpp>
 #include <libero/match.hpp>
+#include <libero/reloader.hpp>
 #include <libero/plugin_loader.hpp>
 
 #include "cli/field_renderer.hpp"
@@ -23,12 +25,13 @@ namespace {
 struct MatchOptions {
   std::string home = LIBERO_SOURCE_DIR "/roles/libero.yaml";
   std::string away = LIBERO_SOURCE_DIR "/roles/baseline.yaml";
-  std::string simConfig, video, snapshot;
+  std::string simConfig, video, snapshot, control;
   std::uint64_t seed = 1;
   double halfDuration = 600;
   int robots = 5;
   double speed = 0;  // 0: as fast as possible; 1: real time
   bool quiet = false;
+  bool watch = true;
 };
 
 std::vector<RobotLabel> labels(std::vector<TeamRuntime*>& teams) {
@@ -98,7 +101,27 @@ int runMatch(const MatchOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   auto lastPrint = start;
   long cycles = 0;
+  // Edits of the teams' trees and role files go live at the next tick boundary (docs/reload.md);
+  // commands arrive on the control socket (docs/team.md, `libero ctl`). Both are polled
+  // between cycles, never during a tick.
+  Reloader reloader(teams);
+  MatchControl control(match);
+  control.reload = [&](std::string& m) { return reloader.reloadAll(m); };
+  ControlServer server;
+  if (!o.control.empty()) {
+    std::string error;
+    if (!server.open(o.control, error)) {
+      std::cerr << "libero match: control socket: " << error << "\n";
+      return 1;
+    }
+  }
   while (!match.finished()) {
+    if (!o.control.empty()) server.poll([&](const std::string& line) { return control.execute(line); });
+    if (o.watch) reloader.poll(std::cerr);
+    if (!control.runCycle()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      continue;
+    }
     match.cycle();
     ++cycles;
     platform->view(view);
@@ -155,6 +178,8 @@ const CommandRegistration reg{
        sub.add_option("--video", o->video, "write a video of the match (e.g. out/match.mp4)");
        sub.add_option("--snapshot", o->snapshot, "write the final frame with heat maps (e.g. out/match.png)");
        sub.add_flag("--quiet", o->quiet, "no progress line");
+       sub.add_option("--control", o->control, "listen for `libero ctl` commands on this socket (docs/team.md)");
+       sub.add_flag("!--no-watch", o->watch, "do not reload edited trees and role files");
        return [o] { return runMatch(*o); };
      }}};
 
