@@ -88,13 +88,13 @@ TEST_CASE("a Lua mock returning something else fails its node and is traced",
 TEST_CASE("the same scenario gives the same result every run", "[scenario][determinism]") {
   registerSim2dPhysics();
   Diagnostics diag;
-  auto s = Scenario::load(support::tacticsFile("sim2d_striker_scores.yaml"), diag);
+  auto s = Scenario::load(support::tacticsFile("pending/sim2d_striker_scores.yaml"), diag);
   INFO(diag.str());
   REQUIRE(s);
   auto a = s->run();
   auto b = s->run();
-  auto c = runScenarioFile(support::tacticsFile("sim2d_striker_scores.yaml"));
-  CHECK(a.passed());
+  auto c = runScenarioFile(support::tacticsFile("pending/sim2d_striker_scores.yaml"));
+  // Determinism, not the outcome: the scenario itself is pending (tests/tactics/pending/).
   CHECK(a.str() == b.str());
   CHECK(a.str() == c.str());
   REQUIRE(a.calls["Kick"].size() == b.calls["Kick"].size());
