@@ -22,3 +22,4 @@ endif()
 add_subdirectory(plugins)
 # The installed package builds an out-of-tree plugin.
 add_subdirectory(install)
+add_subdirectory(strategy)
