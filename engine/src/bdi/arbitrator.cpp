@@ -28,7 +28,7 @@ Arbitrator::Arbitrator(const ArbitratorSpec& spec, std::vector<std::unique_ptr<B
     if (cs.node >= 0) c.node = children_[static_cast<std::size_t>(cs.node)].get();
     return c;
   };
-  for (const OptionSpec& os : spec.options) {
+  for (const ArbitratorOptionSpec& os : spec.options) {
     Option o;
     o.spec = &os;
     o.body = children_[static_cast<std::size_t>(os.body)].get();

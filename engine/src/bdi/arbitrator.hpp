@@ -62,7 +62,7 @@ class Arbitrator final : public Behavior {
     bool value = false;
   };
   struct Option {
-    const OptionSpec* spec = nullptr;
+    const ArbitratorOptionSpec* spec = nullptr;
     Behavior* body = nullptr;
     Arbitrator* bodyArbitrator = nullptr;  // when the body is an arbitrator
     Behavior* update = nullptr;

@@ -41,7 +41,7 @@ struct UtilitySpec {
   const Expression* script = nullptr;
 };
 
-struct OptionSpec {
+struct ArbitratorOptionSpec {
   std::string name;
   SourceLocation where;
   ConditionSpec invoke;
@@ -59,7 +59,7 @@ struct ArbitratorSpec : NodeSpec {
   Policy policy = Policy::Priority;
   double margin = 0;  // utility policy only
   // Reserved before any option is compiled: the builder keeps pointers to the script slots.
-  std::vector<OptionSpec> options;
+  std::vector<ArbitratorOptionSpec> options;
   std::unique_ptr<Behavior> create(const Instantiator& in) const override;
 };
 

@@ -165,7 +165,7 @@ void ArbitratorCompiler::compileOption(const NodeDef& def, ArbitratorSpec& spec,
   }
 
   const std::string path = spec.info.path + "/" + name;
-  OptionSpec& o = spec.options.emplace_back();
+  ArbitratorOptionSpec& o = spec.options.emplace_back();
   o.name = name;
   o.where = def.where;
 

@@ -1,7 +1,7 @@
 #pragma once
-// What the scenario runner reads of state machines and arbitrators at run time. Kept behind
-// functions because fsm/ and bdi/ each define a libero::OptionSpec of their own, so no file may
-// include both (inspect_fsm.cpp, inspect_bdi.cpp).
+// What the scenario runner reads of state machines and arbitrators at run time, behind
+// functions so that the runner depends on neither formalism's headers (inspect_fsm.cpp,
+// inspect_bdi.cpp).
 #include <libero/behavior.hpp>
 
 #include <string>
