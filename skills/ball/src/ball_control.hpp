@@ -26,7 +26,8 @@ inline Twist approachTwist(const Pose2& self, const BallEstimate& b, const Vec2&
   // face the kick direction once close behind it.
   const Vec2 fromBall = self.position() - b.field;
   const double offBehind = std::abs(wrapAngle(kickHeading + kPi - angleOf(fromBall)));
-  const double far = std::max(std::clamp((toBall - 0.5) / 0.5, 0.0, 1.0), std::clamp((offBehind - 0.35) / 0.5, 0.0, 1.0));
+  const double far = std::max(std::clamp((toBall - 0.5) / 0.5, 0.0, 1.0),
+                              std::clamp((offBehind - 0.35) / 0.5, 0.0, 1.0));
   const double ballHeading = self.theta + angleOf(b.relative);
   const double heading = kickHeading + far * wrapAngle(ballHeading - kickHeading);
   const double headingError = wrapAngle(heading - self.theta);
