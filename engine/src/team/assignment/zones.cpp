@@ -3,7 +3,7 @@
 // chase area also holds the ball is faster (from messages; without messages the area alone
 // decides). Otherwise it plays its `zone.<number>.role` (default: its role in the team file).
 // `zone.<number>.position` (area) and `zone.<number>.home` ("x y") are read and checked for the
-// positioning skills (AssignmentRule::zone of this rule).
+// positioning skills; the rule itself only uses the chase area.
 #include "team/assignment/options.hpp"
 
 #include <array>
