@@ -37,6 +37,14 @@ if(LIBERO_BUILD_TESTS)
   include(cmake/LiberoTest.cmake)
 endif()
 
+# The heap-allocation counter shared by tests and benchmarks (tests/support/heap_count.hpp). An
+# object library, not a static one: the replaced operator new must always be linked in.
+if(LIBERO_BUILD_TESTS OR LIBERO_BUILD_BENCH)
+  add_library(libero_heap_count OBJECT tests/support/heap_count.cpp)
+  target_include_directories(libero_heap_count PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(libero_heap_count PRIVATE libero_warnings)
+endif()
+
 add_subdirectory(engine)
 add_subdirectory(skills)
 add_subdirectory(platforms)

@@ -9,7 +9,7 @@
 
 #include "bdi/arbitrator.hpp"
 
-#include "support/alloc_counter.hpp"
+#include "support/heap_count.hpp"
 
 #include <cstdio>
 #include <map>
@@ -89,7 +89,7 @@ struct Setup {
 
 void BM_PriorityArbitrator(benchmark::State& state) {
   Setup s(static_cast<int>(state.range(0)));
-  const bench::HeapCount heap;
+  const test::HeapCount heap;
   for (auto _ : state) {
     benchmark::DoNotOptimize(s.root->tick(s.ctx));
     ++s.ctx.cycle;

@@ -8,7 +8,7 @@
 #include <libero/loader.hpp>
 #include <libero/program.hpp>
 
-#include "support/alloc_counter.hpp"
+#include "support/heap_count.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -167,7 +167,7 @@ struct Robot {
 void run(benchmark::State& state, const char* xml) {
   Robot robot(xml);
   for (int i = 0; i < 2000; ++i) robot.cycle();  // warm-up: every state visited, strings sized
-  const bench::HeapCount heap;
+  const test::HeapCount heap;
   long cycles = 0;
   for (auto _ : state) {
     robot.cycle();

@@ -8,7 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "support/alloc_counter.hpp"
+#include "support/heap_count.hpp"
 
 #include <string>
 
@@ -92,7 +92,7 @@ void run(benchmark::State& state, int perTuner, bool lua) {
     state.SkipWithError(error.c_str());
     return;
   }
-  const bench::HeapCount heap;
+  const test::HeapCount heap;
   double t = 0;
   for (auto _ : state) {
     r.ctx.time = t += 0.01;

@@ -8,7 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "support/alloc_counter.hpp"
+#include "support/heap_count.hpp"
 
 namespace {
 
@@ -74,7 +74,7 @@ class CppCondition final : public Expression {
 // and reports allocations per evaluation.
 template <class F>
 void measure(benchmark::State& state, Robot& r, F f) {
-  const bench::HeapCount heap;
+  const test::HeapCount heap;
   const std::uint64_t luas = script::luaAllocationCount();
   std::uint64_t n = 0;
   for (auto _ : state) {

@@ -9,7 +9,7 @@
 #include <libero/program.hpp>
 #include <libero/registry.hpp>
 
-#include "support/alloc_counter.hpp"
+#include "support/heap_count.hpp"
 
 #include <malloc.h>
 #include <cstdlib>
@@ -22,7 +22,7 @@ using namespace libero;
 
 // Allocations and bytes asked of operator new, and bytes live in malloc, since construction.
 struct HeapDelta {
-  bench::HeapCount count;
+  test::HeapCount count;
   std::size_t live0 = mallinfo2().uordblks;
   std::size_t allocs() const { return count.allocations(); }
   std::size_t bytes() const { return count.bytes(); }

@@ -11,6 +11,10 @@ foreach(part ${parts})
     endif()
   endif()
 endforeach()
+# The 0-allocation rule of composition is checked with the heap counter.
+if(TARGET test_params)
+  target_link_libraries(test_params PRIVATE libero_heap_count)
+endif()
 # Team play runs on the sim2d core.
 if(TARGET test_team AND TARGET libero_sim2d_core)
   target_link_libraries(test_team PRIVATE libero_sim2d_core)

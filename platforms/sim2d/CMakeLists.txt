@@ -14,7 +14,7 @@ target_link_libraries(libero_sim2d_core
 if(LIBERO_BUILD_TESTS)
   file(GLOB SIM2D_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
   if(SIM2D_TEST_SOURCES)
-    libero_add_test(test_sim2d ${SIM2D_TEST_SOURCES} LIBS libero_sim2d_core)
+    libero_add_test(test_sim2d ${SIM2D_TEST_SOURCES} LIBS libero_sim2d_core libero_heap_count)
   endif()
 endif()
 

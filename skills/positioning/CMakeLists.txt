@@ -17,8 +17,7 @@ if(LIBERO_BUILD_TESTS)
   if(POSITIONING_TESTS)
     libero_add_test(test_skills_positioning ${POSITIONING_TESTS}
       ${PROJECT_SOURCE_DIR}/tests/support/fixtures.cpp
-      ${PROJECT_SOURCE_DIR}/tests/unit/params/alloc_counter.cpp
-      LIBS libero_positioning_skills libero::engine libero_sim2d_core)
+      LIBS libero_heap_count libero_positioning_skills libero::engine libero_sim2d_core)
     target_include_directories(test_skills_positioning PRIVATE ${PROJECT_SOURCE_DIR}/tests)
     add_dependencies(test_skills_positioning positioning)  # the plugin-loading test
   endif()

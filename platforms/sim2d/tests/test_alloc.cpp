@@ -1,27 +1,10 @@
 // step() must not allocate in the steady state (the performance budget is ~25 us per step):
-// a counting global operator new checks it.
+// the project's heap counter checks it.
 #include <catch2/catch.hpp>
 
 #include "helpers.hpp"
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-namespace {
-std::atomic<long> allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/heap_count.hpp"
 
 using namespace sim2d_test;
 
@@ -32,10 +15,10 @@ TEST_CASE("step() does not allocate without team messages", "[sim2d][performance
     sim.step();
   }
   REQUIRE(sim.gameState() == GameState::Playing);
-  const long before = allocations.load();
+  const libero::test::HeapCount heap;
   for (int i = 0; i < 3000; ++i) {
     commandAll(sim);
     sim.step();
   }
-  CHECK(allocations.load() - before == 0);
+  CHECK(heap.allocations() == 0);
 }

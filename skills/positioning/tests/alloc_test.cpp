@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "rig.hpp"
-#include "unit/params/alloc_counter.hpp"
+#include "support/heap_count.hpp"
 
 using namespace positioning_test;
 
@@ -20,13 +20,13 @@ TEST_CASE("Positioning skills do not allocate in a steady-state tick", "[positio
     rig.world.teamBalls = {o};
     seeBall(rig.world, Vec2(0.0, 0.0));
     for (int i = 0; i < 3; ++i) rig.tick();  // first writes of every slot
-    libero::test::startCountingAllocations();
+    const libero::test::HeapCount heap;
     for (int i = 0; i < 20; ++i) {
       rig.world.time += 1.0 / 30;
       seeBall(rig.world, Vec2(0.01 * i, 0.0));
       rig.tick();
     }
-    const long allocations = libero::test::stopCountingAllocations();
+    const auto allocations = heap.allocations();
     INFO(node);
     CHECK(allocations == 0);
   }

@@ -2,7 +2,7 @@
 // traced for every parameter that changed.
 #include "tactics_support.hpp"
 
-#include "alloc_counter.hpp"
+#include "support/heap_count.hpp"
 
 using namespace libero;
 using libero::test::TacticsRig;
@@ -264,18 +264,18 @@ TEST_CASE("compose allocates nothing in steady state", "[params][compose][alloc]
   ctx.blackboard = rig.bb.get();
   ctx.params = &rig.values;
   ctx.trace = nullptr;
-  test::startCountingAllocations();
+  const test::HeapCount heap;
   for (int i = 0; i < 100; ++i) {
     rig.bb->set(rig.schema.find("a_in"), i % 2 == 0);
     rig.bb->set(rig.schema.find("b_in"), i % 3 == 0);
     ctx.time = 2 + i;
     rig.composer->compose(ctx, rig.values);
   }
-  CHECK(test::stopCountingAllocations() == 0);
+  CHECK(heap.allocations() == 0);
   // The counter does count: a string too long for the small-string buffer allocates.
-  test::startCountingAllocations();
+  const test::HeapCount bigString;
   std::string big(100, 'x');
-  CHECK(test::stopCountingAllocations() >= 1);
+  CHECK(bigString.allocations() >= 1);
   CHECK(big.size() == 100);
 }
 

@@ -1,12 +1,13 @@
 #pragma once
-// One heap-allocation counter for every benchmark: alloc_counter.cpp replaces the global
-// operator new/delete (every form) and counts each allocation and its size. Linked into every
-// bench_<name> executable by bench/CMakeLists.txt; a benchmark reads the counters before and
-// after the loop it measures.
+// The one heap-allocation counter of the project, for the 0-allocation rule in tests and
+// benchmarks: heap_count.cpp replaces the global operator new/delete (every malloc-based form,
+// so each allocation is freed by its own pair, which AddressSanitizer checks) and counts each
+// allocation and its size. Link the object library libero_heap_count; read the counters before
+// and after the code under test.
 #include <cstddef>
 #include <cstdint>
 
-namespace libero::bench {
+namespace libero::test {
 
 std::uint64_t allocationCount();  // operator new calls since the program started
 std::uint64_t allocatedBytes();   // bytes asked of operator new since the program started
@@ -19,4 +20,4 @@ struct HeapCount {
   std::uint64_t bytes() const { return allocatedBytes() - bytes0; }
 };
 
-}  // namespace libero::bench
+}  // namespace libero::test

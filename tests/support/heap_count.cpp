@@ -1,6 +1,6 @@
 // The replaced global operator new/delete lives in its own file: where callers are inlined next
 // to it, GCC 12 reports the malloc/free pairs as mismatched new/delete.
-#include "alloc_counter.hpp"
+#include "heap_count.hpp"
 
 #include <atomic>
 #include <cstdlib>
@@ -19,13 +19,13 @@ void* allocate(std::size_t n) noexcept {
 
 }  // namespace
 
-namespace libero::bench {
+namespace libero::test {
 std::uint64_t allocationCount() { return gAllocations.load(std::memory_order_relaxed); }
 std::uint64_t allocatedBytes() { return gBytes.load(std::memory_order_relaxed); }
-}  // namespace libero::bench
+}  // namespace libero::test
 
-// Every form of new and delete is replaced, so that each allocation is freed by its pair.
-// (The aligned forms keep the library's own pair: they are not malloc-based.)
+// Every malloc-based form of new and delete is replaced, so that each allocation is freed by its
+// pair. (The aligned forms keep the library's own pair: they are not malloc-based.)
 void* operator new(std::size_t n) {
   if (void* p = allocate(n)) return p;
   throw std::bad_alloc();
