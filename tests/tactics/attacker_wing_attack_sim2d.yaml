@@ -1,21 +1,27 @@
 # The Tribots attacker on sim2d physics, every skill real: the ball lies on the right wing
-# behind the robot, which does not see it. It patrols (turns searching), sees the ball and
-# approaches it, and on reaching it starts the wing attack along the touchline; past x = 2 m it
-# turns to the middle and kicks at the goal.
+# just inside the opponent half, behind the robot, which does not see it. It patrols (turns,
+# searching), sees the ball and approaches it; on reaching it the wing attack starts with the
+# dribble along the right touchline, past x = 2 m it turns to the middle, kicks and scores.
+# (Measured with seed 1: ApproachBall at 1.2 s, WingAttack at 5.6 s, TurnToMiddle at 12.2 s,
+# Kick at 20.1 s, the goal at 21.6 s.)
 scenario: attacker wing attack on sim2d
 run: {role: ../../roles/attacker.yaml}
 physics: sim2d
 seed: 1
 world:
   number: 3
-  self: [-0.5, -1.8, 1.57]
-  ball: [-0.8, -2.4]
-duration: 30
+  self: [1.0, -2.0, 3.14]
+  ball: [1.3, -2.4]
+duration: 23
 expect:
-  - {always: {within: 0.5, intention: {arbitrator: AttackerStrategy, is: Patrol}}}
-  - {eventually: {within: 5, intention: {arbitrator: AttackerStrategy, is: ApproachBall}}}
-  - {eventually: {within: 15, intention: {arbitrator: AttackerStrategy, is: WingAttack}}}
-  - {eventually: {within: 15, active: "*/DribbleAlongTouchline/RightTouchline"}}
-  - {eventually: {within: 30, active: "*/TurnToMiddle"}}
-  - {eventually: {within: 30, active: "*/WingAttack/Kick/*"}}
-  - {eventually: {within: 30, goal: scored}}
+  - {always: {within: 1.0, intention: {arbitrator: AttackerStrategy, is: Patrol}}}
+  - {always: {within: 1.0, active: "*/Patrol/SearchBall/ScanForBall"}}
+  - {eventually: {within: 3, intention: {arbitrator: AttackerStrategy, is: ApproachBall}}}
+  - {never: {within: 3, intention: {arbitrator: AttackerStrategy, is: WingAttack}}}
+  - {eventually: {within: 9, intention: {arbitrator: AttackerStrategy, is: WingAttack}}}
+  - {eventually: {within: 9, active: "*/WingAttack/DribbleAlongTouchline/*/RightTouchline"}}
+  - {never: {within: 8, active: "*/TurnToMiddle"}}
+  - {eventually: {within: 16, active: "*/WingAttack/TurnToMiddle/*"}}
+  - {eventually: {within: 23, active: "*/WingAttack/Kick/*"}}
+  - {eventually: {within: 23, goal: scored}}
+  - {never: {goal: conceded}}
