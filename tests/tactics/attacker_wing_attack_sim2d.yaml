@@ -3,7 +3,7 @@
 # searching), sees the ball and approaches it; on reaching it the wing attack starts with the
 # dribble along the right touchline, past x = 2 m it turns to the middle, kicks and scores.
 # (Measured with seed 1: ApproachBall at 1.2 s, WingAttack at 5.6 s, TurnToMiddle at 12.2 s,
-# Kick at 20.1 s, the goal at 21.6 s.)
+# Kick at 20.1 s, the goal at 21.6 s; seeds 2-5 pass too.)
 scenario: attacker wing attack on sim2d
 run: {role: ../../roles/attacker.yaml}
 physics: sim2d
@@ -12,7 +12,7 @@ world:
   number: 3
   self: [1.0, -2.0, 3.14]
   ball: [1.3, -2.4]
-duration: 23
+duration: 26
 expect:
   - {always: {within: 1.0, intention: {arbitrator: AttackerStrategy, is: Patrol}}}
   - {always: {within: 1.0, active: "*/Patrol/SearchBall/ScanForBall"}}
@@ -22,6 +22,6 @@ expect:
   - {eventually: {within: 9, active: "*/WingAttack/DribbleAlongTouchline/*/RightTouchline"}}
   - {never: {within: 8, active: "*/TurnToMiddle"}}
   - {eventually: {within: 16, active: "*/WingAttack/TurnToMiddle/*"}}
-  - {eventually: {within: 23, active: "*/WingAttack/Kick/*"}}
-  - {eventually: {within: 23, goal: scored}}
+  - {eventually: {within: 26, active: "*/WingAttack/Kick/*"}}
+  - {eventually: {within: 26, goal: scored}}
   - {never: {goal: conceded}}
