@@ -1,11 +1,14 @@
-// Hot reload figures: save -> live latency for a 1,000-node program, and the cycle (and the
-// tick) during a reload vs a normal one. The rebuild runs between ticks on the loop thread.
+// Hot reload figures: save -> live latency for a 1,000-node program, and the longest cycle
+// during a reload vs a normal cycle. The build runs on the reloader's worker thread; the loop
+// thread's cycles only poll, and one of them swaps the finished program in.
 #include <libero/match.hpp>
 #include <libero/reloader.hpp>
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -62,16 +65,29 @@ struct Setup {
   }
 };
 
-// Save -> live, excluding the polling interval: write the file, then one check() swaps it.
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Save -> live, excluding the polling interval: write the file, then check() has the worker
+// build it and swaps it in. Counters: the worker's build and the loop thread's swap.
 void BM_SaveToLive(benchmark::State& state) {
   Setup s;
   Reloader reloader({s.team.get()});
   std::ostringstream log;
   state.counters["nodes"] = static_cast<double>(s.team->program("big")->nodes().size());
+  double build = 0, swap = 0;
   for (auto _ : state) {
     s.edit();
     if (!reloader.check(log)) state.SkipWithError("reload failed");
+    build += reloader.stats().lastBuildSeconds;
+    swap += reloader.stats().lastSwapSeconds;
   }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["build_ms"] = 1e3 * build / n;
+  state.counters["swap_ms"] = 1e3 * swap / n;
 }
 BENCHMARK(BM_SaveToLive)->Unit(benchmark::kMillisecond);
 
@@ -88,52 +104,45 @@ void BM_CycleNormal(benchmark::State& state) {
 }
 BENCHMARK(BM_CycleNormal)->Unit(benchmark::kMicrosecond);
 
-// A normal cycle whose reloader checks the files (interval 0): the polling cost.
-void BM_CyclePolling(benchmark::State& state) {
+// One iteration is one reload as the match loop sees it: edit the file, then run cycles
+// (poll + five ticks) until the worker's program is live. The loop thread's CPU time of every
+// cycle is measured; counters: the mean normal cycle (the cycles before the swap), the cycle
+// that swapped, the longest cycle of the reload, and their ratios to the normal cycle.
+void BM_CycleDuringReload(benchmark::State& state) {
   Setup s;
   Reloader reloader({s.team.get()});
   reloader.interval = 0;
   std::ostringstream log;
-  double t = 0;
+  double t = 0, normal = 0, swapCycle = 0, longest = 0;
+  long normalCycles = 0;
   for (auto _ : state) {
-    reloader.poll(log);
-    s.tick(t += 1.0 / 30);
-  }
-}
-BENCHMARK(BM_CyclePolling)->Unit(benchmark::kMicrosecond);
-
-// A cycle with a reload in it (the file changed): build + swap + the five ticks.
-void BM_CycleWithReload(benchmark::State& state) {
-  Setup s;
-  Reloader reloader({s.team.get()});
-  reloader.interval = 0;
-  std::ostringstream log;
-  double t = 0;
-  for (auto _ : state) {
-    state.PauseTiming();
     s.edit();
-    state.ResumeTiming();
-    reloader.poll(log);
-    s.tick(t += 1.0 / 30);
+    double worst = 0;
+    for (;;) {
+      const double c0 = threadCpuSeconds();
+      const bool swapped = reloader.poll(log);
+      s.tick(t += 1.0 / 30);
+      const double c = threadCpuSeconds() - c0;
+      worst = std::max(worst, c);
+      if (swapped) {
+        swapCycle += c;
+        break;
+      }
+      normal += c;
+      ++normalCycles;
+    }
+    longest = std::max(longest, worst);
   }
+  const double n = static_cast<double>(state.iterations());
+  const double mean = normal / static_cast<double>(std::max(1L, normalCycles));
+  state.counters["normal_us"] = 1e6 * mean;
+  state.counters["swap_cycle_us"] = 1e6 * swapCycle / n;
+  state.counters["longest_us"] = 1e6 * longest;
+  state.counters["swap_ratio"] = swapCycle / n / mean;
+  state.counters["longest_ratio"] = longest / mean;
+  state.counters["cycles_per_reload"] = static_cast<double>(normalCycles) / n + 1;
 }
-BENCHMARK(BM_CycleWithReload)->Unit(benchmark::kMillisecond);
-
-// The first tick right after a reload vs a normal tick (the tick itself, not the cycle).
-void BM_TickAfterReload(benchmark::State& state) {
-  Setup s;
-  Reloader reloader({s.team.get()});
-  std::ostringstream log;
-  double t = 0;
-  for (auto _ : state) {
-    state.PauseTiming();
-    s.edit();
-    reloader.check(log);
-    state.ResumeTiming();
-    s.tick(t += 1.0 / 30);
-  }
-}
-BENCHMARK(BM_TickAfterReload)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CycleDuringReload)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -101,7 +101,8 @@ int runMatch(const MatchOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   auto lastPrint = start;
   long cycles = 0;
-  // Edits of the teams' trees and role files go live at the next tick boundary (docs/reload.md);
+  // Edits of the teams' trees, role and tactics files are rebuilt on the reloader's worker thread
+  // and go live at the next tick boundary (docs/reload.md);
   // commands arrive on the control socket (docs/team.md, `libero ctl`). Both are polled
   // between cycles, never during a tick.
   Reloader reloader(teams);
@@ -179,7 +180,7 @@ const CommandRegistration reg{
        sub.add_option("--snapshot", o->snapshot, "write the final frame with heat maps (e.g. out/match.png)");
        sub.add_flag("--quiet", o->quiet, "no progress line");
        sub.add_option("--control", o->control, "listen for `libero ctl` commands on this socket (docs/team.md)");
-       sub.add_flag("!--no-watch", o->watch, "do not reload edited trees and role files");
+       sub.add_flag("!--no-watch", o->watch, "do not reload edited trees, role and tactics files");
        return [o] { return runMatch(*o); };
      }}};
 

@@ -1,14 +1,19 @@
 // `libero tick FILE --world WORLD.yaml --ticks N`: run a behaviour against a scripted world
-// and print, per tick, the status, the active path and every status change.
+// and print, per tick, the status, the active path and every status change. --watch: in real
+// time, reloading the files on save.
 #include <libero/agent.hpp>
+#include <libero/match.hpp>
+#include <libero/reloader.hpp>
 #include <libero/trace.hpp>
 
 #include "cli/scripted_world.hpp"
 #include "cli/session.hpp"
 #include "command.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <thread>
 
 namespace libero::cli {
 namespace {
@@ -17,18 +22,23 @@ namespace {
 class ChangeLog final : public TraceSink {
  public:
   void status(const NodeInfo& node, Status from, Status to) override {
-    lines.push_back("    " + node.path + ": " + std::string(toString(from)) + " -> " + std::string(toString(to)));
+    lines.push_back("    " + node.path + ": " + std::string(toString(from)) + " -> " +
+                    std::string(toString(to)));
   }
-  void transition(const NodeInfo& option, std::string_view from, std::string_view to, std::string_view reason) override {
-    lines.push_back("    " + option.path + ": state " + std::string(from) + " -> " + std::string(to) +
+  void transition(const NodeInfo& option, std::string_view from, std::string_view to,
+                  std::string_view reason) override {
+    lines.push_back("    " + option.path + ": state " + std::string(from) + " -> " +
+                    std::string(to) + (reason.empty() ? "" : "  (" + std::string(reason) + ")"));
+  }
+  void intention(const NodeInfo& arb, std::string_view from, std::string_view to,
+                 std::string_view reason) override {
+    lines.push_back("    " + arb.path + ": intention " + std::string(from.empty() ? "-" : from) +
+                    " -> " + std::string(to.empty() ? "-" : to) +
                     (reason.empty() ? "" : "  (" + std::string(reason) + ")"));
   }
-  void intention(const NodeInfo& arb, std::string_view from, std::string_view to, std::string_view reason) override {
-    lines.push_back("    " + arb.path + ": intention " + std::string(from.empty() ? "-" : from) + " -> " +
-                    std::string(to.empty() ? "-" : to) + (reason.empty() ? "" : "  (" + std::string(reason) + ")"));
-  }
   void error(const NodeInfo* node, std::string_view message) override {
-    lines.push_back("    error " + (node ? node->path + ": " : std::string()) + std::string(message));
+    lines.push_back("    error " + (node ? node->path + ": " : std::string()) +
+                    std::string(message));
   }
   std::vector<std::string> lines;
 };
@@ -46,42 +56,82 @@ std::string activePaths(const Behavior& root) {
     if (b->status() == Status::Running && !runningChild) {
       out += (out.empty() ? "" : ", ") + b->info().path;
     }
-    for (auto it = b->children().rbegin(); it != b->children().rend(); ++it) stack.push_back(it->get());
+    for (auto it = b->children().rbegin(); it != b->children().rend(); ++it)
+      stack.push_back(it->get());
   }
   return out.empty() ? "-" : out;
 }
 
-int tick(const std::string& file, const std::string& worldFile, int ticks, double rate, const std::string& main) {
+struct TickOptions {
+  std::string file, world, main;
+  int ticks = 10;
+  double rate = 30;
+  bool watch = false;
+};
+
+void printTick(int t, double dt, Status s, Agent& agent, const ChangeLog& log) {
+  std::printf("tick %-4d t=%6.2fs  %-8s %s\n", t, t * dt, std::string(toString(s)).c_str(),
+              agent.root() ? activePaths(*agent.root()).c_str() : "-");
+  for (const auto& l : log.lines) std::printf("%s\n", l.c_str());
+  std::fflush(stdout);
+}
+
+int tick(const TickOptions& o) {
   Session session;
   Diagnostics diag;
   ScriptedWorld world;
-  if (!worldFile.empty() && !world.load(worldFile, session.schema, diag)) {
+  // A one-robot team, so that the reloader can watch and swap the program (--watch).
+  TeamDef def;
+  def.name = "tick";
+  RoleDef role;
+  role.name = "tick";
+  role.behavior = o.file;
+  role.main = o.main;
+  def.roles["tick"] = role;
+  def.robots.push_back({1, "tick", {}});
+  TeamRuntime team(0, def, session.registry);
+  if (!o.world.empty() && !world.load(o.world, team.schema(), diag)) {
     std::cerr << diag.str();
     return 1;
   }
-  auto program = session.build({file}, main, diag);
-  if (!program) {
+  if (!team.build(diag) || !world.check(team.schema(), diag)) {
     std::cerr << diag.str();
     return 1;
   }
-  if (!world.check(session.schema, diag)) {
-    std::cerr << diag.str();
-    return 1;
-  }
-  Agent agent(session.schema, session.params, world.seed());
-  agent.setProgram(program);
-  const double dt = 1.0 / (world.rate() > 0 ? world.rate() : rate);
-  std::printf("%s: %s, %zu nodes, %d ticks at %.0f Hz\n", file.c_str(), program->mainId().c_str(),
-              program->nodes().size(), ticks, 1.0 / dt);
+  auto program = team.program("tick");
+  TeamRobot& robot = team.robots().front();
+  robot.agent =
+      std::make_unique<Agent>(team.schema(), team.params(), world.seed());  // the world's seed
+  robot.agent->setProgram(program);
+  Agent& agent = *robot.agent;
+  const double dt = 1.0 / (world.rate() > 0 ? world.rate() : o.rate);
+  std::printf("%s: %s, %zu nodes, %d ticks at %.0f Hz%s\n", o.file.c_str(),
+              program->mainId().c_str(), program->nodes().size(), o.ticks, 1.0 / dt,
+              o.watch ? ", in real time, watching its files" : "");
+  // --watch: ticks keep real time; after the last one the run waits for a save, then ticks as
+  // many again (the world keeps its last values). Edits go live at the next tick boundary.
+  std::unique_ptr<Reloader> reloader;
+  if (o.watch) reloader = std::make_unique<Reloader>(std::vector<TeamRuntime*>{&team});
+  auto next = std::chrono::steady_clock::now();
   Status last = Status::Idle;
-  for (int t = 0; t < ticks; ++t) {
+  for (int t = 0, end = o.ticks;; ++t) {
+    if (t == end) {
+      if (!reloader) break;
+      std::fprintf(stderr, "libero tick: waiting for a change of %s (Ctrl-C ends)\n",
+                   o.file.c_str());
+      while (!reloader->poll(std::cerr)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      end += o.ticks;
+      next = std::chrono::steady_clock::now();
+    } else if (reloader) {
+      next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(dt));
+      std::this_thread::sleep_until(next);
+      reloader->poll(std::cerr);
+    }
     world.apply(t, agent.blackboard());
     ChangeLog log;
-    Status s = agent.tick(t * dt, nullptr, &log);
-    std::printf("tick %-4d t=%6.2fs  %-8s %s\n", t, t * dt, std::string(toString(s)).c_str(),
-                agent.root() ? activePaths(*agent.root()).c_str() : "-");
-    for (const auto& l : log.lines) std::printf("%s\n", l.c_str());
-    last = s;
+    last = agent.tick(t * dt, nullptr, &log);
+    printTick(t, dt, last, agent, log);
   }
   return last == Status::Failure ? 3 : 0;
 }
@@ -89,18 +139,18 @@ int tick(const std::string& file, const std::string& worldFile, int ticks, doubl
 const CommandRegistration reg{
     {"tick", "Run a behaviour against a scripted world and print what it does, tick by tick",
      [](CLI::App& sub) {
-       struct Opts {
-         std::string file, world, main;
-         int ticks = 10;
-         double rate = 30;
-       };
-       auto o = std::make_shared<Opts>();
+       auto o = std::make_shared<TickOptions>();
        sub.add_option("file", o->file, "the tree, state machine or arbitrator file")->required();
        sub.add_option("--world", o->world, "YAML file of blackboard values per tick (docs/cli.md)");
        sub.add_option("--ticks", o->ticks, "number of ticks")->default_val(10);
-       sub.add_option("--rate", o->rate, "ticks per second when the world file sets none")->default_val(30);
+       sub.add_option("--rate", o->rate, "ticks per second when the world file sets none")
+           ->default_val(30);
        sub.add_option("--main", o->main, "the definition to run (default: the file's main tree)");
-       return [o] { return tick(o->file, o->world, o->ticks, o->rate, o->main); };
+       sub.add_flag("--watch", o->watch,
+                    "tick in real time, reload the files on save (docs/reload.md); after the last "
+                    "tick wait for a "
+                    "save and tick as many again");
+       return [o] { return tick(*o); };
      }}};
 
 }  // namespace

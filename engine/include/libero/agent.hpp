@@ -8,9 +8,19 @@
 #include <functional>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace libero {
+
+// A hot reload prepared off the loop thread (docs/reload.md, "Threads"): an instance of the new
+// program and, for each of its nodes in pre-order, the node of the running instance (of
+// `from`) whose state it takes over, or -1. Computed from the two programs alone.
+struct PreparedInstance {
+  std::unique_ptr<Behavior> root;
+  std::shared_ptr<const std::vector<std::int32_t>> predecessor;
+  const Program* from = nullptr;
+};
 
 // One robot's runtime: its blackboard, composed parameters, motion command, random source and
 // the instance of the program its role runs. The tick of DESIGN.md: sense (world -> world
@@ -24,8 +34,13 @@ class Agent {
   // team and robot entries stay.
   void setProgram(std::shared_ptr<const Program> program);
   // Replaces the program keeping the runtime state of unchanged nodes (hot reload; see
-  // docs/reload.md). Returns the number of nodes whose state was carried over.
-  std::size_t reloadProgram(std::shared_ptr<const Program> program);
+  // docs/reload.md). Nodes of `restartKinds` (skills whose code changed) are never carried over.
+  // Returns the number of nodes whose state was carried over.
+  // With `prepared` made for the running program, the instance and matching are reused and the
+  // swap is a linear pass; otherwise (or when it does not fit) they are made here.
+  std::size_t reloadProgram(std::shared_ptr<const Program> program,
+                            const std::vector<std::string>& restartKinds = {},
+                            PreparedInstance* prepared = nullptr);
 
   // Called before the root is ticked, after the world was written: the director and tuners
   // compose parameters here.

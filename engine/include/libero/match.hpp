@@ -66,8 +66,15 @@ class TeamRuntime {
   BlackboardSchema& schema() { return schema_; }
   ParamTable& params() { return params_; }
   const Tactics* tactics() const { return tactics_.get(); }
-  // Replaces a role's program (hot reload); robots playing it keep unchanged nodes' state.
-  void replaceProgram(const std::string& role, std::shared_ptr<const Program> program);
+  // Replaces a role's program (hot reload); robots playing it keep unchanged nodes' state,
+  // except nodes of `restartKinds` (skills whose code changed). Returns the nodes kept.
+  // `prepared` (optional) holds instances made ahead, used by the robots playing the role in turn.
+  std::size_t replaceProgram(const std::string& role, std::shared_ptr<const Program> program,
+                             const std::vector<std::string>& restartKinds = {},
+                             std::vector<PreparedInstance>* prepared = nullptr);
+  // Replaces the tactics (hot reload): every robot gets a new composer (director state starts
+  // over) with its role's params, which the caller has validated against `tactics`.
+  void replaceTactics(std::shared_ptr<const Tactics> tactics);
 
  private:
   int side_;
@@ -77,7 +84,7 @@ class TeamRuntime {
 
   BlackboardSchema schema_;
   ParamTable params_;
-  std::unique_ptr<Tactics> tactics_;
+  std::shared_ptr<const Tactics> tactics_;
   std::map<std::string, std::shared_ptr<const Program>> programs_;
   std::vector<TeamRobot> robots_;
   std::vector<std::string> roleNames_;

@@ -1,66 +1,107 @@
 #pragma once
-// Hot reload of edited files in a running match (docs/reload.md). Between cycles, `poll`
-// checks the files of every role's program (Program::files()) and every role file; when one
-// changed it rebuilds every role that uses it, and only if all of them build, replaces their
-// programs (TeamRuntime::replaceProgram: robots keep the state of unchanged nodes). Otherwise
-// the old programs keep running and every error is reported with file:line:col.
+// Hot reload of edited files in a running match (docs/reload.md). A worker thread watches the
+// files of every role (role file, the program's files), every team's tactics file and the Lua
+// skill files given to watchLuaSkill; when one changed it rebuilds everything that uses it
+// against private copies of the team's blackboard schema, parameter table and registry. The
+// loop thread only swaps a complete, validated result in at a tick boundary (poll): the copies
+// become the team's tables, robots keep the state of unchanged nodes. If anything failed nothing
+// is swapped and every error is reported with file:line:col.
 //
 // Integration in a match loop:
 //   Reloader reloader({&team0, &team1});
 //   while (!match.finished()) { reloader.poll(std::cerr); match.cycle(); }
 #include <libero/match.hpp>
 
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
 #include <ostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace libero {
 
 class FileWatcher;
+struct ReloadJob;
+struct ReloadResult;
 
 class Reloader {
  public:
   explicit Reloader(std::vector<TeamRuntime*> teams);
-  ~Reloader();
+  ~Reloader();  // stops the worker
+  Reloader(const Reloader&) = delete;
+  Reloader& operator=(const Reloader&) = delete;
 
-  // Seconds between two file checks (poll returns at once in between).
+  // Seconds between two file checks by the worker.
   double interval = 0.2;
 
-  // Checks the files when `interval` has passed, rebuilds and swaps what changed. Call between
-  // cycles. Returns true when at least one program was replaced. Errors go to `log`.
+  // Also watches a Lua skill file (loadLuaSkill) registered in the registry of the teams: on
+  // save its skill is rebuilt into a copy of the registry, every role using it rebuilt, and its
+  // running instances restart with the new code. False with diagnostics if the file does not load.
+  bool watchLuaSkill(const std::string& path, Diagnostics& diag);
+
+  // Loop thread, between cycles; never blocks on a build. Swaps in a result the worker finished
+  // (true when programs or tactics were replaced; errors and messages go to `log`) and asks the
+  // worker to check the files when `interval` has passed.
   bool poll(std::ostream& log);
-  // Checks now, ignoring the interval.
+  // Checks now and waits for the build (tests, benchmarks), then swaps like poll.
   bool check(std::ostream& log);
-  // Rebuilds every role now, changed or not (the control channel's `reload`).
+  // Rebuilds every role and tactics file now, changed or not, and waits (the control
+  // channel's `reload`).
   bool reloadAll(std::string& message);
 
   struct Stats {
     std::size_t reloads = 0;        // successful swaps (one per changed file set)
     std::size_t rejected = 0;       // file sets that did not build (old programs kept)
-    double lastBuildSeconds = 0;    // reading + building + swapping, of the last attempt
+    double lastBuildSeconds = 0;    // the worker's reading + building, of the last attempt
+    double lastSwapSeconds = 0;     // the loop thread's part of the last swap
+    double lastLatencySeconds = 0;  // change seen -> live, of the last swap
     std::size_t lastKeptNodes = 0;  // nodes whose state was carried over, summed over robots
   };
   const Stats& stats() const { return stats_; }
   const Diagnostics& lastErrors() const { return lastErrors_; }
 
- private:
+  // The worker's view of one role, of one Lua skill file (guarded by mutex_).
   struct Role {
     TeamRuntime* team;
     std::string key;
     RoleDef def;
     std::vector<std::string> files;  // role file + the program's files
+    std::vector<std::string> kinds;  // node kinds its program uses (for Lua skill edits)
   };
-  void watchAll();
-  bool rebuild(const std::vector<std::size_t>& roles, std::string& message);
+  struct LuaSkill {
+    std::string path, id;
+  };
+
+ private:
+  void run();  // the worker
+  bool request(bool all);
+  void waitIdle();
+  bool apply(std::ostream& log, std::string* message);
 
   std::vector<TeamRuntime*> teams_;
-  std::vector<Role> roles_;
-  std::unique_ptr<FileWatcher> watcher_;
-  std::chrono::steady_clock::time_point last_{};
   Stats stats_;
   Diagnostics lastErrors_;
+
+  std::mutex mutex_;  // everything below, between the loop thread and the worker
+  std::condition_variable wake_, done_;
+  std::vector<Role> roles_;
+  std::vector<LuaSkill> luaSkills_;
+  // The registry each team's programs are built against: its own until a Lua skill is reloaded,
+  // then the latest copy (kept alive by the programs built from it too).
+  std::vector<std::shared_ptr<const Registry>> registries_;
+  std::unique_ptr<ReloadJob> job_;
+  std::unique_ptr<ReloadResult> result_;
+  std::atomic<bool> ready_{false};
+  bool busy_ = false, stop_ = false;
+  std::chrono::steady_clock::time_point last_{};
+
+  std::mutex watchMutex_;  // the watcher: the worker's, and watchLuaSkill's
+  std::unique_ptr<FileWatcher> watcher_;
+  std::thread worker_;
 };
 
 }  // namespace libero

@@ -21,8 +21,16 @@ void index(Behavior& b, Behavior* parent, std::size_t i,
   for (std::size_t k = 0; k < b.children().size(); ++k) index(*b.children()[k], &b, k, out);
 }
 
-bool same(const Behavior& a, const Behavior& b) {
-  return a.info().id == b.info().id && a.info().fingerprint == b.info().fingerprint;
+bool same(const NodeInfo& a, const NodeInfo& b, const std::vector<std::string>& restart) {
+  if (a.fingerprint != b.fingerprint || a.id != b.id) return false;
+  for (const auto& k : restart)
+    if (k == a.id) return false;
+  return true;
+}
+
+void flatten(Behavior& b, Behavior* parent, std::size_t i, std::vector<Place>& out) {
+  out.push_back({&b, parent, i});
+  for (std::size_t k = 0; k < b.children().size(); ++k) flatten(*b.children()[k], &b, k, out);
 }
 
 struct Move {
@@ -35,10 +43,11 @@ struct Move {
 // itself is unchanged; children are matched on their own.
 std::size_t adopt(Behavior& fresh, Behavior* parent, std::size_t i,
                   const std::unordered_map<std::string_view, Place>& old,
-                  std::unordered_set<const Behavior*>& taken, std::vector<Move>& moves) {
+                  std::unordered_set<const Behavior*>& taken, std::vector<Move>& moves,
+                  const std::vector<std::string>& restart) {
   std::size_t kept = 0;
   auto it = old.find(fresh.info().path);
-  if (it != old.end() && same(*it->second.node, fresh)) {
+  if (it != old.end() && same(it->second.node->info(), fresh.info(), restart)) {
     Behavior& prev = *it->second.node;
     const bool leaf = fresh.children().empty() && prev.children().empty();
     if (leaf && parent && it->second.parent) {
@@ -51,7 +60,7 @@ std::size_t adopt(Behavior& fresh, Behavior* parent, std::size_t i,
     }
   }
   for (std::size_t k = 0; k < fresh.children().size(); ++k)
-    kept += adopt(*fresh.children()[k], &fresh, k, old, taken, moves);
+    kept += adopt(*fresh.children()[k], &fresh, k, old, taken, moves, restart);
   return kept;
 }
 
@@ -64,13 +73,68 @@ void haltOrphans(Behavior& b, const std::unordered_set<const Behavior*>& taken, 
 
 }  // namespace
 
-AdoptResult adoptUnchanged(Behavior& oldRoot, Behavior& newRoot, TickContext& ctx) {
+std::vector<std::int32_t> planAdoption(const Program& old, const Program& fresh,
+                                       const std::vector<std::string>& restartKinds) {
+  std::unordered_map<std::string_view, std::int32_t> byPath;
+  for (const NodeInfo* n : old.nodes())
+    byPath.emplace(n->path, static_cast<std::int32_t>(byPath.size()));
+  std::vector<std::int32_t> plan(fresh.nodes().size(), -1);
+  for (std::size_t j = 0; j < plan.size(); ++j) {
+    const NodeInfo& n = *fresh.nodes()[j];
+    auto it = byPath.find(n.path);
+    if (it != byPath.end() &&
+        same(*old.nodes()[static_cast<std::size_t>(it->second)], n, restartKinds))
+      plan[j] = it->second;
+  }
+  return plan;
+}
+
+std::optional<AdoptResult> adoptPlanned(Behavior& oldRoot, Behavior& newRoot,
+                                        const std::vector<std::int32_t>& predecessor,
+                                        TickContext& ctx) {
+  std::vector<Place> olds, news;
+  olds.reserve(predecessor.size());
+  news.reserve(predecessor.size());
+  flatten(oldRoot, nullptr, 0, olds);
+  flatten(newRoot, nullptr, 0, news);
+  if (news.size() != predecessor.size()) return std::nullopt;
+  for (std::int32_t i : predecessor)
+    if (i >= static_cast<std::int32_t>(olds.size()))
+      return std::nullopt;  // not the planned-from instance
+  std::vector<char> taken(olds.size(), 0);
+  std::vector<Move> moves;
+  AdoptResult r;
+  for (std::size_t j = 0; j < news.size(); ++j) {
+    const std::int32_t i = predecessor[j];
+    if (i < 0) continue;
+    const Place& prev = olds[static_cast<std::size_t>(i)];
+    Behavior& fresh = *news[j].node;
+    const bool leaf = fresh.children().empty() && prev.node->children().empty();
+    if (leaf && news[j].parent && prev.parent)
+      moves.push_back({news[j].parent, news[j].index, prev});
+    else if (!fresh.adoptState(*prev.node))
+      continue;
+    taken[static_cast<std::size_t>(i)] = 1;
+    ++r.kept;
+  }
+  // As haltOrphans: running leaves that found no successor, in pre-order (deepest first).
+  for (std::size_t i = 0; i < olds.size(); ++i) {
+    Behavior& b = *olds[i].node;
+    if (!taken[i] && b.children().empty() && b.status() == Status::Running) b.halt(ctx);
+  }
+  for (const Move& m : moves) m.freshParent->swapChild(m.freshIndex, *m.old.parent, m.old.index);
+  r.moved = moves.size();
+  return r;
+}
+
+AdoptResult adoptUnchanged(Behavior& oldRoot, Behavior& newRoot, TickContext& ctx,
+                           const std::vector<std::string>& restartKinds) {
   std::unordered_map<std::string_view, Place> old;
   index(oldRoot, nullptr, 0, old);
   std::unordered_set<const Behavior*> taken;
   std::vector<Move> moves;
   AdoptResult r;
-  r.kept = adopt(newRoot, nullptr, 0, old, taken, moves);
+  r.kept = adopt(newRoot, nullptr, 0, old, taken, moves, restartKinds);
   haltOrphans(oldRoot, taken, ctx);
   // The old leaf goes into the new instance, the fresh one it replaces into the old instance
   // (which the caller destroys).

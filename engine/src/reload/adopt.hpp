@@ -1,5 +1,12 @@
 #pragma once
 #include <libero/behavior.hpp>
+#include <libero/program.hpp>
+
+#include <cstdint>
+#include <optional>
+
+#include <string>
+#include <vector>
 
 namespace libero {
 
@@ -9,10 +16,22 @@ namespace libero {
 // (adoptState); a matching leaf (a skill, a condition) is itself moved from the old instance
 // into the new one, so its C++ state (timers, targets, a running motion) carries over and its
 // onStart is not called again. Old running nodes that find no match are halted, deepest first.
+// Nodes of `restartKinds` (skills whose code was reloaded) never match.
 struct AdoptResult {
   std::size_t kept = 0;   // nodes whose state was carried over (moved leaves included)
   std::size_t moved = 0;  // leaves moved from the old instance (they point into the old Program)
 };
-AdoptResult adoptUnchanged(Behavior& oldRoot, Behavior& newRoot, TickContext& ctx);
+// The same decision made from the programs alone (on the reloader's worker): for every node of
+// `fresh` in pre-order, the index (pre-order) of the node of `old` it takes over, or -1.
+std::vector<std::int32_t> planAdoption(const Program& old, const Program& fresh,
+                                       const std::vector<std::string>& restartKinds);
+// Applies a plan to a running instance of the planned-from program and a fresh instance of the
+// new one: a linear pass, no lookups. Nothing when the instances do not fit the plan.
+std::optional<AdoptResult> adoptPlanned(Behavior& oldRoot, Behavior& newRoot,
+                                        const std::vector<std::int32_t>& predecessor,
+                                        TickContext& ctx);
+
+AdoptResult adoptUnchanged(Behavior& oldRoot, Behavior& newRoot, TickContext& ctx,
+                           const std::vector<std::string>& restartKinds = {});
 
 }  // namespace libero

@@ -1,107 +1,194 @@
-#include <libero/loader.hpp>
+// The loop thread's half of hot reload and the worker thread (docs/reload.md, "Threads").
 #include <libero/reloader.hpp>
 
+#include "reload/rebuild.hpp"
 #include "reload/watcher.hpp"
+#include "script/lua_skill_module.hpp"
 
-#include <algorithm>
-#include <map>
+#include <sstream>
 
 namespace libero {
 
 Reloader::Reloader(std::vector<TeamRuntime*> teams)
     : teams_(std::move(teams)), watcher_(std::make_unique<FileWatcher>()) {
-  for (TeamRuntime* t : teams_)
-    for (const auto& [key, def] : t->def().roles) roles_.push_back({t, key, def, {}});
-  watchAll();
+  for (TeamRuntime* t : teams_) {
+    // Not owned: the team's own registry, until a Lua skill reload makes a copy.
+    registries_.emplace_back(std::shared_ptr<const Registry>(), &t->registry());
+    if (!t->def().tactics.empty()) watcher_->add(t->def().tactics);
+    for (const auto& [key, def] : t->def().roles) {
+      Role r{t, key, def, {}, {}};
+      if (auto p = t->program(key))
+        describe(*p, def, r.files, r.kinds);
+      else
+        r.files = {def.path, def.behavior};
+      for (const auto& f : r.files)
+        if (!f.empty()) watcher_->add(f);
+      roles_.push_back(std::move(r));
+    }
+  }
   last_ = std::chrono::steady_clock::now();
+  worker_ = std::thread([this] { run(); });
 }
 
-Reloader::~Reloader() = default;
-
-void Reloader::watchAll() {
-  watcher_->clear();
-  for (Role& r : roles_) {
-    r.files.clear();
-    if (!r.def.path.empty()) r.files.push_back(r.def.path);
-    if (auto p = r.team->program(r.key))
-      for (const auto& f : p->files()) r.files.push_back(f);
-    else
-      r.files.push_back(r.def.behavior);
-    for (const auto& f : r.files) watcher_->add(f);
+Reloader::~Reloader() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
   }
+  wake_.notify_all();
+  worker_.join();
+}
+
+bool Reloader::watchLuaSkill(const std::string& path, Diagnostics& diag) {
+  auto module = script::loadLuaSkillModule(path, ScriptLimits{}, diag);
+  if (!module) return false;
+  {
+    std::lock_guard lock(mutex_);
+    luaSkills_.push_back({path, module->manifest.id});
+  }
+  std::lock_guard lock(watchMutex_);
+  watcher_->add(path);
+  return true;
+}
+
+// The worker: waits for a request, checks the files, builds; the result waits in result_ for
+// the loop thread. It never touches a team's tables, programs or robots, only its copies.
+void Reloader::run() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [&] { return stop_ || job_; });
+    if (stop_) return;
+    std::unique_ptr<ReloadJob> job = std::move(job_);
+    lock.unlock();
+    {
+      std::lock_guard w(watchMutex_);
+      job->changed = watcher_->changed();
+    }
+    job->seen = std::chrono::steady_clock::now();
+    lock.lock();
+    std::unique_ptr<ReloadResult> result;
+    if (!job->all && job->changed.empty()) {
+      result = std::make_unique<ReloadResult>();  // released on the loop thread, like any job
+      result->nothing = true;
+      result->job = std::move(job);
+    } else {
+      // The snapshot: only apply() writes these, and it cannot run while a job is in flight.
+      job->teams = teams_;
+      job->roles = roles_;
+      job->luaSkills = luaSkills_;
+      job->registries = registries_;
+      for (TeamRuntime* t : teams_) {
+        job->schemas.push_back(std::make_shared<BlackboardSchema>(t->schema()));
+        job->params.push_back(std::make_shared<ParamTable>(t->params()));
+      }
+      lock.unlock();
+      result = rebuild(std::move(job));
+      if (result->ok) {
+        std::lock_guard w(watchMutex_);  // includes may have changed
+        for (const auto& ru : result->roles)
+          for (const auto& f : ru.files) watcher_->add(f);
+      }
+      lock.lock();
+    }
+    result_ = std::move(result);
+    busy_ = false;
+    ready_ = true;
+    done_.notify_all();
+  }
+}
+
+bool Reloader::request(bool all) {
+  std::lock_guard lock(mutex_);
+  if (busy_ || ready_) return false;
+  job_ = std::make_unique<ReloadJob>();
+  job_->all = all;
+  for (const Role& r : roles_) {  // robots and programs: read here, on the thread that changes them
+    job_->running.push_back(r.team->program(r.key));
+    std::size_t n = 0;
+    for (const TeamRobot& robot : r.team->robots()) n += robot.role == r.key;
+    job_->players.push_back(n);
+  }
+  busy_ = true;
+  wake_.notify_one();
+  return true;
+}
+
+void Reloader::waitIdle() {
+  std::unique_lock lock(mutex_);
+  done_.wait(lock, [&] { return !busy_; });
 }
 
 bool Reloader::poll(std::ostream& log) {
+  bool swapped = ready_ && apply(log, nullptr);
   auto now = std::chrono::steady_clock::now();
-  if (std::chrono::duration<double>(now - last_).count() < interval) return false;
-  return check(log);
+  if (std::chrono::duration<double>(now - last_).count() >= interval && request(false)) last_ = now;
+  return swapped;
 }
 
 bool Reloader::check(std::ostream& log) {
+  waitIdle();
+  if (ready_) apply(log, nullptr);
+  request(false);
+  waitIdle();
   last_ = std::chrono::steady_clock::now();
-  const auto changed = watcher_->changed();
-  if (changed.empty()) return false;
-  // Every role that uses a changed file: all of them are rebuilt and swapped, or none.
-  std::vector<std::size_t> affected;
-  for (std::size_t i = 0; i < roles_.size(); ++i)
-    for (const auto& f : roles_[i].files)
-      if (std::find(changed.begin(), changed.end(), f) != changed.end()) {
-        affected.push_back(i);
-        break;
-      }
-  std::string message;
-  bool ok = rebuild(affected, message);
-  log << "libero: reload: " << message << "\n";
-  if (!ok) log << lastErrors_.str();
-  return ok;
+  return ready_ && apply(log, nullptr);
 }
 
 bool Reloader::reloadAll(std::string& message) {
-  std::vector<std::size_t> all(roles_.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-  watcher_->changed();  // the new baseline: this reload covers any pending edit
-  return rebuild(all, message);
+  std::ostringstream log;
+  waitIdle();
+  if (ready_) apply(log, nullptr);
+  request(true);
+  waitIdle();
+  return apply(log, &message);
 }
 
-bool Reloader::rebuild(const std::vector<std::size_t>& roles, std::string& message) {
+// The tick boundary: the copies become the team's tables (they only gained entries, so every
+// id in use stays valid), then each robot of a rebuilt role adopts the new program.
+bool Reloader::apply(std::ostream& log, std::string* message) {
   const auto start = std::chrono::steady_clock::now();
-  lastErrors_ = {};
-  std::map<std::size_t, RoleDef> defs;
-  std::map<std::size_t, std::shared_ptr<const Program>> built;
-  for (std::size_t i : roles) {
-    Role& r = roles_[i];
-    RoleDef def = r.def;
-    if (!r.def.path.empty() && !loadRole(r.def.path, def, lastErrors_)) continue;
-    def.name = r.def.name.empty() ? def.name : r.def.name;
-    const std::size_t before = lastErrors_.size();
-    auto docs = readDocuments({def.behavior}, lastErrors_);
-    if (lastErrors_.size() != before) continue;
-    auto p = buildProgram(r.team->registry(), r.team->schema(), r.team->params(), docs, def.main,
-                          lastErrors_);
-    if (p) built[i] = std::move(p);
-    defs[i] = std::move(def);
+  std::unique_ptr<ReloadResult> r;
+  std::lock_guard lock(mutex_);
+  r = std::move(result_);
+  ready_ = false;
+  if (r->nothing) {
+    if (message) *message = "nothing to reload";
+    return false;
   }
-  std::string names;
-  for (std::size_t i : roles) names += (names.empty() ? "" : ", ") + roles_[i].key;
-  if (!lastErrors_.empty() || built.size() != roles.size()) {
+  lastErrors_ = r->errors;
+  if (!r->ok) {
     ++stats_.rejected;
-    stats_.lastBuildSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    message =
-        std::to_string(lastErrors_.size()) + " error(s); kept the running program of " + names;
+    stats_.lastBuildSeconds = r->buildSeconds;
+    log << "libero: reload: " << r->message << "\n" << r->errors.str();
+    if (message) *message = r->message;
     return false;
   }
   stats_.lastKeptNodes = 0;
-  for (auto& [i, p] : built) {
-    Role& r = roles_[i];
-    r.def = defs[i];
-    r.team->replaceProgram(r.key, p);
+  for (TeamUpdate& u : r->teams) {
+    TeamRuntime& team = *r->job->teams[u.team];
+    team.schema() = *u.schema;
+    team.params() = *u.params;
+    registries_[u.team] = u.registry;
+    if (u.tactics) team.replaceTactics(u.tactics);
   }
+  for (RoleUpdate& ru : r->roles) {
+    Role& role = roles_[ru.role];
+    role.def = std::move(ru.def);
+    role.files = std::move(ru.files);
+    role.kinds = std::move(ru.kinds);
+    stats_.lastKeptNodes +=
+        role.team->replaceProgram(role.key, ru.program, r->restartKinds, &ru.prepared);
+  }
+  luaSkills_ = r->luaSkills;
   ++stats_.reloads;
-  watchAll();  // includes may have changed
-  stats_.lastBuildSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  message = "reloaded " + names + " in " + std::to_string(stats_.lastBuildSeconds * 1000) + " ms";
+  const auto end = std::chrono::steady_clock::now();
+  stats_.lastBuildSeconds = r->buildSeconds;
+  stats_.lastSwapSeconds = std::chrono::duration<double>(end - start).count();
+  stats_.lastLatencySeconds = std::chrono::duration<double>(end - r->seen).count();
+  const std::string text =
+      r->message + " in " + std::to_string(stats_.lastLatencySeconds * 1000) + " ms";
+  log << "libero: reload: " << text << "\n";
+  if (message) *message = text;
   return true;
 }
 

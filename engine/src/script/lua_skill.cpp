@@ -1,5 +1,7 @@
 // LuaSkill: a libero::Skill whose start/tick/halt are the functions of a Lua skill file. Each
-// instance (one per node per robot) has its own `self` table in the file's Lua state.
+// instance (one per node per robot) has its own `self` table in the file's Lua state, made at its
+// first call: an instance may be constructed off the loop thread (hot reload builds ahead), and
+// only the thread that ticks may touch the shared state.
 #include "script/lua_skill.hpp"
 
 #include "script/lua_skill_module.hpp"
@@ -27,6 +29,23 @@ class LuaSkill final : public Skill {
         // Not in the program's table: param() reports it if the skill asks for it.
       }
     }
+  }
+
+  ~LuaSkill() override {
+    if (selfRef_ != LUA_NOREF) luaL_unref(module_->sandbox.state(), LUA_REGISTRYINDEX, selfRef_);
+  }
+
+ protected:
+  // The first tick runs start(self), then tick(self); later ticks run tick(self).
+  Status onStart(TickContext& ctx) override {
+    call(module_->startRef, ctx, false, "start");
+    return call(module_->tickRef, ctx, true, "tick");
+  }
+  Status onRunning(TickContext& ctx) override { return call(module_->tickRef, ctx, true, "tick"); }
+  void onHalted(TickContext& ctx) override { call(module_->haltRef, ctx, false, "halt"); }
+
+ private:
+  void makeSelf() {
     lua_State* L = module_->sandbox.state();
     lua_createtable(L, 0, 4);
     lua_rawgeti(L, LUA_REGISTRYINDEX, module_->inputsRef);
@@ -40,20 +59,9 @@ class LuaSkill final : public Skill {
     selfRef_ = luaL_ref(L, LUA_REGISTRYINDEX);
   }
 
-  ~LuaSkill() override { luaL_unref(module_->sandbox.state(), LUA_REGISTRYINDEX, selfRef_); }
-
- protected:
-  // The first tick runs start(self), then tick(self); later ticks run tick(self).
-  Status onStart(TickContext& ctx) override {
-    call(module_->startRef, ctx, false, "start");
-    return call(module_->tickRef, ctx, true, "tick");
-  }
-  Status onRunning(TickContext& ctx) override { return call(module_->tickRef, ctx, true, "tick"); }
-  void onHalted(TickContext& ctx) override { call(module_->haltRef, ctx, false, "halt"); }
-
- private:
   Status call(int ref, TickContext& ctx, bool wantStatus, const char* what) {
     if (ref == LUA_NOREF) return Status::Idle;
+    if (selfRef_ == LUA_NOREF) makeSelf();
     lua_State* L = module_->sandbox.state();
     const int base = lua_gettop(L);
     lua_rawgeti(L, LUA_REGISTRYINDEX, ref);

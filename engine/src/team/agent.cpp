@@ -2,7 +2,7 @@
 
 #include "reload/adopt.hpp"
 
-#include <unordered_set>
+#include <optional>
 
 namespace libero {
 
@@ -40,27 +40,35 @@ void Agent::setProgram(std::shared_ptr<const Program> program) {
   root_ = program_ ? program_->instantiate() : nullptr;
 }
 
-std::size_t Agent::reloadProgram(std::shared_ptr<const Program> program) {
+std::size_t Agent::reloadProgram(std::shared_ptr<const Program> program,
+                                  const std::vector<std::string>& restartKinds, PreparedInstance* prepared) {
   blackboard_.sync();
   values_.resize(params_);
-  auto fresh = program->instantiate();
+  const bool ahead = prepared && prepared->root && prepared->from == program_.get();
+  std::unique_ptr<Behavior> fresh = ahead ? std::move(prepared->root) : program->instantiate();
   std::size_t kept = 0;
   if (root_) {
     TickContext ctx = context(lastTime_, nullptr, nullptr);
-    kept = adoptUnchanged(*root_, *fresh, ctx).kept;
+    std::optional<AdoptResult> r;
+    if (ahead) r = adoptPlanned(*root_, *fresh, *prepared->predecessor, ctx);
+    kept = (r ? *r : adoptUnchanged(*root_, *fresh, ctx, restartKinds)).kept;
   }
   if (program_) retained_.push_back(std::move(program_));
   program_ = std::move(program);
   root_ = std::move(fresh);
   // Moved leaves point into the Program they were built from (their NodeInfo, hooks, scripts):
-  // keep every older Program that still owns a node of the running instance, drop the rest.
-  std::unordered_set<const NodeInfo*> live;
-  forEachNode(*root_, [&](const Behavior& b, int) { live.insert(&b.info()); });
-  std::erase_if(retained_, [&](const std::shared_ptr<const Program>& p) {
-    for (const NodeInfo* n : p->nodes())
-      if (live.count(n)) return false;
-    return true;
+  // keep every older Program that still owns a node of the running instance, drop the rest. A
+  // node belongs to a program when that program's node table holds it at its index.
+  std::vector<char> owns(retained_.size(), 0);
+  forEachNode(*root_, [&](const Behavior& b, int) {
+    const NodeInfo& n = b.info();
+    for (std::size_t k = 0; k < retained_.size(); ++k) {
+      const auto& nodes = retained_[k]->nodes();
+      if (n.index < nodes.size() && nodes[n.index] == &n) owns[k] = 1;
+    }
   });
+  std::size_t k = 0;
+  std::erase_if(retained_, [&](const std::shared_ptr<const Program>&) { return !owns[k++]; });
   return kept;
 }
 

@@ -103,10 +103,29 @@ void TeamRuntime::applyPendingRoles() {
   }
 }
 
-void TeamRuntime::replaceProgram(const std::string& role, std::shared_ptr<const Program> program) {
+std::size_t TeamRuntime::replaceProgram(const std::string& role, std::shared_ptr<const Program> program,
+                                        const std::vector<std::string>& restartKinds,
+                                        std::vector<PreparedInstance>* prepared) {
   programs_[role] = program;
-  for (auto& r : robots_)
-    if (r.role == role) r.agent->reloadProgram(program);
+  std::size_t kept = 0, next = 0;
+  for (auto& r : robots_) {
+    if (r.role != role) continue;
+    PreparedInstance* p = prepared && next < prepared->size() ? &(*prepared)[next++] : nullptr;
+    kept += r.agent->reloadProgram(program, restartKinds, p);
+  }
+  return kept;
+}
+
+void TeamRuntime::replaceTactics(std::shared_ptr<const Tactics> tactics) {
+  std::shared_ptr<const Tactics> old = std::move(tactics_);  // outlives the old composers
+  tactics_ = std::move(tactics);
+  for (auto& r : robots_) {
+    r.agent->parameters().resize(params_);
+    r.composer = std::make_unique<ParameterComposer>(params_, tactics_.get());
+    r.composer->attach(*r.agent);
+    Diagnostics ignored;  // validated by the reloader against the new tactics
+    applyRoleParams(r, ignored);
+  }
 }
 
 Match::Match(Platform& platform, std::vector<TeamRuntime*> teams) : platform_(platform), teams_(std::move(teams)) {}

@@ -2,6 +2,7 @@
 // state, a running unchanged skill keeps running without a new onStart, changed ones restart.
 #include <libero/agent.hpp>
 
+#include "reload/adopt.hpp"
 #include "support/fixtures.hpp"
 
 #include <catch2/catch.hpp>
@@ -105,4 +106,65 @@ TEST_CASE("reload: a leaf moved under an arbitrator or a reactive parent keeps t
   f.script("C", {Status::Failure});
   agent.tick(0.2, nullptr);
   CHECK(f.journal.str() == "check:C run:B check:C halt:B");
+}
+
+TEST_CASE(
+    "reload: a swap prepared ahead (plan and instance) keeps the same state as one made at the "
+    "swap",
+    "[reload]") {
+  const char* edited = R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><Act name="A"/><Act name="B"/><Act name="C"/></Sequence></BehaviorTree></root>)";
+  std::string journals[2];
+  std::size_t kept[2] = {0, 0};
+  for (int ahead = 0; ahead < 2; ++ahead) {
+    Fixture f;
+    f.script("A", {Status::Success});
+    f.script("B", {Status::Running});
+    Agent agent(f.schema, f.params, 1);
+    auto before = build(f, kBefore);
+    agent.setProgram(before);
+    agent.tick(0.0, nullptr);
+    auto next = build(f, edited);
+    PreparedInstance prepared{
+        next->instantiate(),
+        std::make_shared<const std::vector<std::int32_t>>(planAdoption(*before, *next, {})),
+        before.get()};
+    CHECK((*prepared.predecessor)[0] == 0);  // the root, the Sequence, A and B match; C is new
+    CHECK(prepared.predecessor->back() == -1);
+    f.journal.events.clear();
+    kept[ahead] = agent.reloadProgram(next, {}, ahead ? &prepared : nullptr);
+    CHECK((prepared.root == nullptr) == (ahead == 1));  // used only when asked to
+    agent.tick(0.1, nullptr);
+    f.script("B", {Status::Success});
+    agent.tick(0.2, nullptr);
+    journals[ahead] = f.journal.str();
+  }
+  CHECK(journals[0] == "run:B run:B start:C");
+  CHECK(journals[1] == journals[0]);
+  CHECK(kept[1] == kept[0]);
+}
+
+TEST_CASE(
+    "reload: a plan made for another program is not applied; the swap matches by path instead",
+    "[reload]") {
+  Fixture f;
+  f.script("A", {Status::Success});
+  f.script("B", {Status::Running});
+  Agent agent(f.schema, f.params, 1);
+  auto before = build(f, kBefore);
+  agent.setProgram(before);
+  agent.tick(0.0, nullptr);
+  auto other = build(
+      f,
+      R"(<root main_tree_to_execute="M"><BehaviorTree ID="M"><Act name="B"/></BehaviorTree></root>)");
+  auto next = build(f, kBefore);
+  // Planned from `other`: the agent runs `before`, so the plan must not be used.
+  PreparedInstance prepared{
+      next->instantiate(),
+      std::make_shared<const std::vector<std::int32_t>>(planAdoption(*other, *next, {})),
+      other.get()};
+  f.journal.events.clear();
+  CHECK(agent.reloadProgram(next, {}, &prepared) >= 3);
+  agent.tick(0.1, nullptr);
+  CHECK(f.journal.str() == "run:B");
 }

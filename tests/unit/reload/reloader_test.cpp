@@ -1,49 +1,28 @@
-// Reloader: edited files are rebuilt between ticks; a broken edit keeps the old program and
-// reports every error with file:line:col; roles sharing a file are swapped together or not at all.
+// Reloader: edited files are rebuilt on the worker and swapped in between ticks; a broken edit
+// keeps the old program and reports every error with file:line:col; roles sharing a file are
+// swapped together or not at all.
 #include <libero/match.hpp>
 #include <libero/reloader.hpp>
 
+#include "reload_files.hpp"
 #include "support/fixtures.hpp"
 
 #include <catch2/catch.hpp>
 
-#include <filesystem>
-#include <fstream>
 #include <sstream>
+#include <thread>
 
 using namespace libero;
 using namespace libero::test;
-namespace fs = std::filesystem;
 
 namespace {
-
-struct Files {
-  fs::path dir =
-      fs::temp_directory_path() / ("libero-reload-" + std::to_string(::getpid()) + "-" +
-                                   std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-  Files() { fs::create_directories(dir); }
-  ~Files() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  // Writes and moves the file time forward so that the change is seen even within one tick
-  // of the file system clock.
-  std::string write(const std::string& name, const std::string& text) {
-    auto p = dir / name;
-    bool existed = fs::exists(p);
-    auto t = existed ? fs::last_write_time(p) : fs::file_time_type::clock::now();
-    std::ofstream(p) << text;
-    if (existed) fs::last_write_time(p, t + std::chrono::seconds(1));
-    return p.string();
-  }
-};
 
 const char* kTree = R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
   <Sequence><Act name="A"/><Act name="B"/></Sequence></BehaviorTree></root>)";
 
 struct Team {
   Fixture f;
-  Files files;
+  ReloadFiles files;
   std::unique_ptr<TeamRuntime> team;
   Team(int robots) {
     TeamDef def;
@@ -151,4 +130,49 @@ TEST_CASE("reloader: reloadAll rebuilds every role (the control channel's reload
   CHECK(reloader.reloadAll(message));
   CHECK(message.rfind("reloaded striker, supporter", 0) == 0);
   CHECK(t.team->program("striker") != before);
+}
+
+TEST_CASE(
+    "reloader: poll never waits for the build; the program goes live at a later tick boundary",
+    "[reload]") {
+  Team t(2);
+  Reloader reloader({t.team.get()});
+  reloader.interval = 0;
+  auto before = t.team->program("striker");
+  std::ostringstream log;
+  CHECK_FALSE(reloader.poll(log));  // the worker's first check: nothing changed
+  t.files.write("shared.xml", R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><Act name="A"/><Act name="C"/></Sequence></BehaviorTree></root>)");
+  // Every poll returns at once; the swap happens in one of them, never half-way.
+  bool swapped = false;
+  int polls = 0;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!swapped && std::chrono::steady_clock::now() < give_up) {
+    CHECK(t.team->program("striker") == before);
+    swapped = reloader.poll(log);
+    ++polls;
+    t.tick(0.1 * polls);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  INFO(log.str());
+  REQUIRE(swapped);
+  CHECK(polls >= 2);  // the poll that saw the change did not also swap it
+  CHECK(t.team->program("striker") != before);
+  CHECK(t.team->program("supporter") == t.team->program("striker"));
+  for (auto& r : t.team->robots()) CHECK(r.agent->program() == t.team->program(r.role));
+  CHECK(reloader.stats().lastLatencySeconds >= reloader.stats().lastSwapSeconds);
+}
+
+TEST_CASE("reloader: a new key declared by an edit is appended to the team's schema at the swap",
+          "[reload]") {
+  Team t(1);
+  Reloader reloader({t.team.get()});
+  const std::size_t slots = t.team->schema().size();
+  t.files.write("shared.xml", R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><SetBlackboard output_key="fresh_key" value="3"/><Act name="A"/></Sequence></BehaviorTree></root>)");
+  std::ostringstream log;
+  REQUIRE(reloader.check(log));
+  CHECK(t.team->schema().size() > slots);
+  CHECK(t.team->schema().find("fresh_key") != kNoSlot);
+  t.tick(0.1);  // the blackboards grow at the next tick
 }

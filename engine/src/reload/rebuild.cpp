@@ -1,0 +1,161 @@
+#include "reload/rebuild.hpp"
+
+#include "reload/adopt.hpp"
+
+#include "script/lua_skill.hpp"
+
+#include <libero/loader.hpp>
+#include <libero/tactics.hpp>
+
+#include <algorithm>
+
+namespace libero {
+
+namespace {
+
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+// Keeps what a built object points into (the parameter table copy, the registry copy) alive as
+// long as the object: the aliasing shared_ptr owns the holder, points at the object.
+template <class T>
+std::shared_ptr<const T> holding(std::shared_ptr<const T> object,
+                                 std::shared_ptr<ParamTable> params,
+                                 std::shared_ptr<const Registry> registry) {
+  struct Holder {
+    std::shared_ptr<ParamTable> params;
+    std::shared_ptr<const Registry> registry;
+    std::shared_ptr<const T> object;  // destroyed first
+  };
+  auto h =
+      std::make_shared<Holder>(Holder{std::move(params), std::move(registry), std::move(object)});
+  return std::shared_ptr<const T>(h, h->object.get());
+}
+
+// A copy of `base` whose reloaded Lua skills come from their files again (a new Lua state
+// each): the running programs keep the old registry and the old skill code.
+std::shared_ptr<const Registry> reloadSkills(const Registry& base,
+                                             const std::vector<Reloader::LuaSkill>& changed,
+                                             std::vector<Reloader::LuaSkill>& ids,
+                                             Diagnostics& diag) {
+  auto fresh = std::make_shared<Registry>();
+  for (const auto& [id, kind] : base.kinds()) {
+    bool replaced = false;
+    for (const auto& s : changed) replaced = replaced || s.id == id;
+    if (!replaced) fresh->add(kind);
+  }
+  for (const auto& s : changed) {
+    const std::vector<std::string> had = fresh->ids();
+    if (!loadLuaSkill(s.path, *fresh, diag)) {
+      fresh->add(*base.find(s.id));  // rejected anyway; spares the trees "unknown node" errors
+      continue;
+    }
+    for (const std::string& id : fresh->ids())  // the file may have renamed its skill
+      if (!contains(had, id))
+        for (auto& known : ids)
+          if (known.path == s.path) known.id = id;
+  }
+  return fresh;
+}
+
+void rolesParamsCheck(const TeamDef& def, const ParamTable& params, const Tactics* tactics,
+                      Diagnostics& diag) {
+  for (const auto& [key, role] : def.roles) {
+    std::map<std::string, ParamText> values;
+    for (const auto& [name, setting] : role.params) values[name] = {setting.value, setting.where};
+    ParameterComposer check(params, tactics);
+    check.setRoleLayer(values, diag);
+  }
+}
+
+}  // namespace
+
+void describe(const Program& program, const RoleDef& def, std::vector<std::string>& files,
+              std::vector<std::string>& kinds) {
+  files.clear();
+  kinds.clear();
+  if (!def.path.empty()) files.push_back(def.path);
+  for (const auto& f : program.files()) files.push_back(f);
+  for (const NodeInfo* n : program.nodes())
+    if (!contains(kinds, n->id)) kinds.push_back(n->id);
+}
+
+std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job) {
+  const auto start = std::chrono::steady_clock::now();
+  auto r = std::make_unique<ReloadResult>();
+  r->seen = job->seen;
+  r->luaSkills = job->luaSkills;
+  std::vector<Reloader::LuaSkill> skills;  // the changed ones
+  for (const auto& s : job->luaSkills)
+    if (job->all || contains(job->changed, s.path)) skills.push_back(s);
+  for (const auto& s : skills) r->restartKinds.push_back(s.id);
+
+  std::vector<std::string> names;
+  for (std::size_t t = 0; t < job->teams.size(); ++t) {
+    const TeamRuntime& team = *job->teams[t];
+    TeamUpdate u{t, job->schemas[t], job->params[t], job->registries[t], nullptr};
+    bool touched = false;
+    std::vector<Reloader::LuaSkill> here;
+    for (const auto& s : skills)
+      if (u.registry->find(s.id)) here.push_back(s);
+    if (!here.empty()) {
+      u.registry = reloadSkills(*u.registry, here, r->luaSkills, r->errors);
+      for (const auto& s : here) names.push_back("skill " + s.id);
+      touched = true;
+    }
+    // Tactics first: their parameters are what the trees read.
+    const std::string& tactics = team.def().tactics;
+    if (!tactics.empty() && (job->all || contains(job->changed, tactics))) {
+      std::shared_ptr<const Tactics> loaded =
+          Tactics::load(tactics, *u.schema, *u.params, r->errors);
+      if (loaded) {
+        rolesParamsCheck(team.def(), *u.params, loaded.get(), r->errors);
+        u.tactics = holding(std::move(loaded), u.params, nullptr);
+      }
+      names.push_back("tactics of " + team.def().name);
+      touched = true;
+    }
+    for (std::size_t i = 0; i < job->roles.size(); ++i) {
+      const Reloader::Role& role = job->roles[i];
+      if (role.team != &team) continue;
+      bool uses = job->all;
+      for (const auto& f : role.files) uses = uses || contains(job->changed, f);
+      for (const auto& s : here) uses = uses || contains(role.kinds, s.id);
+      if (!uses) continue;
+      touched = true;
+      names.push_back(role.key);
+      RoleUpdate ru{i, role.def, nullptr, {}, {}};
+      if (!role.def.path.empty() && !loadRole(role.def.path, ru.def, r->errors)) continue;
+      if (!role.def.name.empty()) ru.def.name = role.def.name;
+      const std::size_t before = r->errors.size();
+      auto docs = readDocuments({ru.def.behavior}, r->errors);
+      if (r->errors.size() != before) continue;
+      auto p = buildProgram(*u.registry, *u.schema, *u.params, docs, ru.def.main, r->errors);
+      if (!p) continue;
+      describe(*p, ru.def, ru.files, ru.kinds);
+      if (const Program* from = job->running[i].get()) {
+        auto plan = std::make_shared<const std::vector<std::int32_t>>(
+            planAdoption(*from, *p, r->restartKinds));
+        for (std::size_t k = 0; k < job->players[i]; ++k)
+          ru.prepared.push_back({p->instantiate(), plan, from});
+      }
+      ru.program = holding(std::move(p), u.params, u.registry);
+      r->roles.push_back(std::move(ru));
+    }
+    if (touched) r->teams.push_back(std::move(u));
+  }
+  r->job = std::move(job);
+  r->nothing = r->teams.empty();
+  if (r->nothing) return r;
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  r->ok = r->errors.empty();
+  r->message =
+      r->ok ? "reloaded " + list
+            : std::to_string(r->errors.size()) + " error(s); kept the running program of " + list;
+  r->buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace libero
