@@ -125,7 +125,9 @@ std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job) {
       if (!uses) continue;
       touched = true;
       names.push_back(role.key);
-      RoleUpdate ru{i, role.def, nullptr, {}, {}};
+      RoleUpdate ru;
+      ru.role = i;
+      ru.def = role.def;
       if (!role.def.path.empty() && !loadRole(role.def.path, ru.def, r->errors)) continue;
       if (!role.def.name.empty()) ru.def.name = role.def.name;
       const std::size_t before = r->errors.size();

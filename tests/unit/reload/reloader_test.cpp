@@ -113,13 +113,23 @@ TEST_CASE("reloader: poll checks the files at most once per interval", "[reload]
   Team t(1);
   Reloader reloader({t.team.get()});
   reloader.interval = 60;
+  auto before = t.team->program("striker");
   t.files.write(
       "shared.xml",
       R"(<root main_tree_to_execute="M"><BehaviorTree ID="M"><Act name="A"/></BehaviorTree></root>)");
   std::ostringstream log;
-  CHECK_FALSE(reloader.poll(log));  // too early
+  for (int i = 0; i < 50; ++i) {  // too early: the worker is never asked
+    CHECK_FALSE(reloader.poll(log));
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  CHECK(t.team->program("striker") == before);
   reloader.interval = 0;
-  CHECK(reloader.poll(log));
+  bool swapped = false;
+  for (int i = 0; i < 10000 && !swapped; ++i) {
+    swapped = reloader.poll(log);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  CHECK(swapped);
 }
 
 TEST_CASE("reloader: reloadAll rebuilds every role (the control channel's reload)", "[reload]") {
@@ -158,7 +168,7 @@ TEST_CASE(
   REQUIRE(swapped);
   CHECK(polls >= 2);  // the poll that saw the change did not also swap it
   CHECK(t.team->program("striker") != before);
-  CHECK(t.team->program("supporter") == t.team->program("striker"));
+  CHECK(t.team->program("supporter")->nodes().size() == 4);
   for (auto& r : t.team->robots()) CHECK(r.agent->program() == t.team->program(r.role));
   CHECK(reloader.stats().lastLatencySeconds >= reloader.stats().lastSwapSeconds);
 }
@@ -169,9 +179,11 @@ TEST_CASE("reloader: a new key declared by an edit is appended to the team's sch
   Reloader reloader({t.team.get()});
   const std::size_t slots = t.team->schema().size();
   t.files.write("shared.xml", R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
-  <Sequence><SetBlackboard output_key="fresh_key" value="3"/><Act name="A"/></Sequence></BehaviorTree></root>)");
+  <Sequence><SetBlackboard output_key="{fresh_key}" value="3"/><Act name="A"/></Sequence></BehaviorTree></root>)");
   std::ostringstream log;
-  REQUIRE(reloader.check(log));
+  const bool ok = reloader.check(log);
+  INFO(log.str());
+  REQUIRE(ok);
   CHECK(t.team->schema().size() > slots);
   CHECK(t.team->schema().find("fresh_key") != kNoSlot);
   t.tick(0.1);  // the blackboards grow at the next tick

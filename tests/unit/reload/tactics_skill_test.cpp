@@ -20,9 +20,12 @@ namespace {
 const char* kTree = R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
   <Sequence><Act name="A"/><Act name="B"/></Sequence></BehaviorTree></root>)";
 
-std::string tactics(double speed) {
-  return "params:\n  test.speed: {default: " + std::to_string(speed) +
-         ", min: 0.0, max: 1.0, unit: m/s}\n";
+// test.speed is declared here (its declaration cannot change while the team runs: its id and
+// default are in use) and set by an always-active tuner, whose setpoint the edits change.
+std::string tactics(double setpoint, const std::string& setKey = "set") {
+  return "params:\n  test.speed: {default: 0.25, min: 0.0, max: 1.0, unit: m/s}\n"
+         "tuners:\n  - name: Fast\n    " +
+         setKey + ": {test.speed: " + std::to_string(setpoint) + "}\n";
 }
 
 // A one-robot team whose tactics file declares test.speed.
@@ -33,7 +36,7 @@ struct TacticsTeam {
   TacticsTeam() {
     TeamDef def;
     def.name = "T";
-    def.tactics = files.write("tactics.yaml", tactics(0.25));
+    def.tactics = files.write("tactics.yaml", tactics(0.4));
     RoleDef r;
     r.name = "striker";
     r.behavior = files.write("tree.xml", kTree);
@@ -90,16 +93,16 @@ struct LuaTeam {
 
 TEST_CASE("reloader: an edited tactics file goes live with new composers", "[reload][tactics]") {
   TacticsTeam t;
-  CHECK(t.speed(0) == Approx(0.25));
+  CHECK(t.speed(0) == Approx(0.4));
   Reloader reloader({t.team.get()});
   const Tactics* before = t.team->tactics();
-  t.files.write("tactics.yaml", tactics(0.5));
+  t.files.write("tactics.yaml", tactics(0.6));
   std::ostringstream log;
   REQUIRE(reloader.check(log));
   INFO(log.str());
   CHECK(log.str().find("reloaded tactics of T") != std::string::npos);
   CHECK(t.team->tactics() != before);
-  CHECK(t.speed(0.1) == Approx(0.5));
+  CHECK(t.speed(0.1) == Approx(0.6));
 }
 
 TEST_CASE("reloader: an invalid tactics file keeps the running tactics and reports file:line:col",
@@ -107,17 +110,30 @@ TEST_CASE("reloader: an invalid tactics file keeps the running tactics and repor
   TacticsTeam t;
   Reloader reloader({t.team.get()});
   const Tactics* before = t.team->tactics();
-  const std::string path = t.files.write(
-      "tactics.yaml", "params:\n  test.speed: {default: 0.5, min: 0.0, max: 1.0, unti: m/s}\n");
+  const std::string path = t.files.write("tactics.yaml", tactics(0.6, "sett"));
   std::ostringstream log;
   CHECK_FALSE(reloader.check(log));
   INFO(log.str());
   CHECK(t.team->tactics() == before);
-  CHECK(t.speed(0.1) == Approx(0.25));
+  CHECK(t.speed(0.1) == Approx(0.4));
   CHECK(log.str().find("kept the running program of tactics of T") != std::string::npos);
-  CHECK(log.str().find(path + ":2:") != std::string::npos);
-  CHECK(log.str().find("unit") != std::string::npos);  // did you mean
+  CHECK(log.str().find(path + ":5:5:") != std::string::npos);
+  CHECK(log.str().find("'set'") != std::string::npos);  // did you mean
   CHECK(reloader.stats().rejected == 1);
+}
+
+TEST_CASE("reloader: a tactics edit that changes a declared parameter is rejected with its place",
+          "[reload][tactics]") {
+  TacticsTeam t;
+  Reloader reloader({t.team.get()});
+  const std::string path = t.files.write(
+      "tactics.yaml", "params:\n  test.speed: {default: 0.5, min: 0.0, max: 1.0, unit: m/s}\n");
+  std::ostringstream log;
+  CHECK_FALSE(reloader.check(log));
+  INFO(log.str());
+  CHECK(log.str().find(path + ":2:3:") != std::string::npos);
+  CHECK(log.str().find("already declared") != std::string::npos);
+  CHECK(t.speed(0.1) == Approx(0.4));
 }
 
 TEST_CASE("reloader: an edited Lua skill restarts its running instances with the new code",
