@@ -107,13 +107,14 @@ BENCHMARK(BM_CycleNormal)->Unit(benchmark::kMicrosecond);
 // One iteration is one reload as the match loop sees it: edit the file, then run cycles
 // (poll + five ticks) until the worker's program is live. The loop thread's CPU time of every
 // cycle is measured; counters: the mean normal cycle (the cycles before the swap), the cycle
-// that swapped, the longest cycle of the reload, and their ratios to the normal cycle.
+// that swapped, the longest cycle of the reload, the longest cycle while the worker built, and
+// ratios to the normal cycle.
 void BM_CycleDuringReload(benchmark::State& state) {
   Setup s;
   Reloader reloader({s.team.get()});
   reloader.interval = 0;
   std::ostringstream log;
-  double t = 0, normal = 0, swapCycle = 0, longest = 0;
+  double t = 0, normal = 0, swapCycle = 0, longest = 0, longestOther = 0;
   long normalCycles = 0;
   for (auto _ : state) {
     s.edit();
@@ -130,6 +131,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
       }
       normal += c;
       ++normalCycles;
+      longestOther = std::max(longestOther, c);
     }
     longest = std::max(longest, worst);
   }
@@ -138,6 +140,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
   state.counters["normal_us"] = 1e6 * mean;
   state.counters["swap_cycle_us"] = 1e6 * swapCycle / n;
   state.counters["longest_us"] = 1e6 * longest;
+  state.counters["longest_build_cycle_us"] = 1e6 * longestOther;  // while the worker builds
   state.counters["swap_ratio"] = swapCycle / n / mean;
   state.counters["longest_ratio"] = longest / mean;
   state.counters["cycles_per_reload"] = static_cast<double>(normalCycles) / n + 1;

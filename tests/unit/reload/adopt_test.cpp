@@ -24,6 +24,20 @@ std::shared_ptr<const Program> build(Fixture& f, const std::string& xml) {
 const char* kBefore = R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
   <Sequence><Act name="A"/><Act name="B"/></Sequence></BehaviorTree></root>)";
 
+// An agent that ran kBefore once: A succeeded, B is running.
+struct Started {
+  Fixture f;
+  Agent agent{f.schema, f.params, 1};
+  std::shared_ptr<const Program> before;
+  Started() {
+    f.script("A", {Status::Success});
+    f.script("B", {Status::Running});
+    before = build(f, kBefore);
+    agent.setProgram(before);
+    agent.tick(0.0, nullptr);
+  }
+};
+
 }  // namespace
 
 TEST_CASE("reload: a running unchanged skill keeps running; onStart is not called again",
@@ -117,13 +131,10 @@ TEST_CASE(
   std::string journals[2];
   std::size_t kept[2] = {0, 0};
   for (int ahead = 0; ahead < 2; ++ahead) {
-    Fixture f;
-    f.script("A", {Status::Success});
-    f.script("B", {Status::Running});
-    Agent agent(f.schema, f.params, 1);
-    auto before = build(f, kBefore);
-    agent.setProgram(before);
-    agent.tick(0.0, nullptr);
+    Started run;
+    Fixture& f = run.f;
+    Agent& agent = run.agent;
+    auto before = run.before;
     auto next = build(f, edited);
     PreparedInstance prepared{
         next->instantiate(),
@@ -147,13 +158,10 @@ TEST_CASE(
 TEST_CASE(
     "reload: a plan made for another program is not applied; the swap matches by path instead",
     "[reload]") {
-  Fixture f;
-  f.script("A", {Status::Success});
-  f.script("B", {Status::Running});
-  Agent agent(f.schema, f.params, 1);
-  auto before = build(f, kBefore);
-  agent.setProgram(before);
-  agent.tick(0.0, nullptr);
+  Started run;
+  Fixture& f = run.f;
+  Agent& agent = run.agent;
+  auto before = run.before;
   auto other = build(
       f,
       R"(<root main_tree_to_execute="M"><BehaviorTree ID="M"><Act name="B"/></BehaviorTree></root>)");

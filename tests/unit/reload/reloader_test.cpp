@@ -150,7 +150,7 @@ TEST_CASE(
   reloader.interval = 0;
   auto before = t.team->program("striker");
   std::ostringstream log;
-  CHECK_FALSE(reloader.poll(log));  // the worker's first check: nothing changed
+  CHECK_FALSE(reloader.check(log));  // the worker is idle, nothing changed
   t.files.write("shared.xml", R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
   <Sequence><Act name="A"/><Act name="C"/></Sequence></BehaviorTree></root>)");
   // Every poll returns at once; the swap happens in one of them, never half-way.
