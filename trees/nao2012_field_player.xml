@@ -3,13 +3,20 @@
      (reference/soccer-notes.md): Initial -> (wait, localize) seeBall_far1 -> ... -> seeBall_far4
      -> atBall -> kick -> Initial. Penalized and fallen override every state through the common
      transition: the running action is stopped and the machine is forced into that state.
-     Skills used (provided by the skill plugins): Stand, LookAround, WalkToBall(speed), Kick, GetUp;
-     conditions IsPenalized, HasFallen, BallSeen, BallLost, BallCloserThan(distance). -->
+     Skills (docs/skills.md): Stand, ScanForBall, LookAtBall, ApproachBall, Kick,
+     CheckAndStandUp; conditions Penalized, Fallen, BallSeen, BallKnown, BallNear(distance).
+     Composed where the plugins have no such skill:
+       look around    ScanForBall then Stand: the head sweeps, Stand (the later body command)
+                      keeps the body still
+       ball lost      Inverter(BallKnown): neither the robot nor the team saw it for
+                      ball.known_age seconds
+     The approach bands share ApproachBall (behind the ball, facing the goal): it has no speed
+     port, its speed is the parameter ball.approach_speed. -->
 <root BTCPP_format="4" main_tree_to_execute="FieldPlayer">
   <StateMachine ID="FieldPlayer" description="2012 NAO field player">
     <CommonTransition>
-      <Goto state="penalized"><IsPenalized/></Goto>
-      <Goto state="fallen"><HasFallen/></Goto>
+      <Goto state="penalized"><Penalized/></Goto>
+      <Goto state="fallen"><Fallen/></Goto>
     </CommonTransition>
 
     <!-- Stand still and look around for 2 s (localizing), then until the ball is seen. The
@@ -19,50 +26,55 @@
         <Goto state="initial" if="state_time &lt; 2"/>
         <Goto state="seeBall_far1"><BallSeen/></Goto>
       </Transition>
-      <Action><Stand/><LookAround/></Action>
+      <Action><ScanForBall/><Stand/></Action>
     </InitialState>
 
-    <!-- Approach in four bands of distance, slower as the ball gets closer. -->
+    <!-- Approach in four bands of distance; the head follows the ball. -->
     <State name="seeBall_far1">
       <Transition>
-        <Goto state="initial"><BallLost/></Goto>
-        <Goto state="seeBall_far2"><BallCloserThan distance="3.0"/></Goto>
+        <Goto state="initial"><Inverter><BallKnown/></Inverter></Goto>
+        <Goto state="seeBall_far2"><BallNear distance="3.0"/></Goto>
       </Transition>
-      <Action><WalkToBall speed="1.0"/></Action>
+      <Action><LookAtBall/><ApproachBall/></Action>
     </State>
     <State name="seeBall_far2">
       <Transition>
-        <Goto state="initial"><BallLost/></Goto>
-        <Goto state="seeBall_far3"><BallCloserThan distance="2.0"/></Goto>
+        <Goto state="initial"><Inverter><BallKnown/></Inverter></Goto>
+        <Goto state="seeBall_far3"><BallNear distance="2.0"/></Goto>
       </Transition>
-      <Action><WalkToBall speed="0.8"/></Action>
+      <Action><LookAtBall/><ApproachBall/></Action>
     </State>
     <State name="seeBall_far3">
       <Transition>
-        <Goto state="initial"><BallLost/></Goto>
-        <Goto state="seeBall_far4"><BallCloserThan distance="1.0"/></Goto>
+        <Goto state="initial"><Inverter><BallKnown/></Inverter></Goto>
+        <Goto state="seeBall_far4"><BallNear distance="1.0"/></Goto>
       </Transition>
-      <Action><WalkToBall speed="0.5"/></Action>
+      <Action><LookAtBall/><ApproachBall/></Action>
     </State>
     <State name="seeBall_far4">
       <Transition>
-        <Goto state="initial"><BallLost/></Goto>
-        <Goto state="atBall"><BallCloserThan distance="0.3"/></Goto>
+        <Goto state="initial"><Inverter><BallKnown/></Inverter></Goto>
+        <Goto state="atBall"><BallNear distance="0.3"/></Goto>
       </Transition>
-      <Action><WalkToBall speed="0.3"/></Action>
+      <Action><LookAtBall/><ApproachBall/></Action>
     </State>
 
-    <!-- Final alignment: the walk succeeds when the robot stands at the ball. -->
+    <!-- Final alignment: ApproachBall succeeds when the ball is in reach and the robot faces
+         the goal. -->
     <State name="atBall">
       <Transition>
-        <Goto state="initial"><BallLost/></Goto>
+        <Goto state="initial"><Inverter><BallKnown/></Inverter></Goto>
         <Goto state="kick" if="action_done"/>
       </Transition>
-      <Action><WalkToBall speed="0.1"/></Action>
+      <Action><LookAtBall/><ApproachBall/></Action>
     </State>
 
+    <!-- The kick fails at once when the ball is not in reach: back to the final alignment. -->
     <State name="kick">
-      <Transition><Goto state="initial" if="action_done"/></Transition>
+      <Transition>
+        <Goto state="initial" if="action_done"/>
+        <Goto state="atBall" if="action_aborted"/>
+      </Transition>
       <Action><Kick/></Action>
     </State>
 
@@ -74,7 +86,7 @@
     </State>
     <State name="fallen">
       <Transition><Goto state="initial" if="action_done"/></Transition>
-      <Action><GetUp/></Action>
+      <Action><CheckAndStandUp/></Action>
     </State>
   </StateMachine>
 </root>

@@ -1,9 +1,11 @@
 // `libero tick FILE --world WORLD.yaml --ticks N`: run a behaviour against a scripted world
-// and print, per tick, the status, the active path and every status change.
+// and print, per tick, the status, the active path, the state machines' activation graph and
+// every status change.
 #include <libero/agent.hpp>
 #include <libero/trace.hpp>
 
 #include "cli/scripted_world.hpp"
+#include "fsm/activation_graph.hpp"
 #include "cli/session.hpp"
 #include "command.hpp"
 
@@ -51,6 +53,17 @@ std::string activePaths(const Behavior& root) {
   return out.empty() ? "-" : out;
 }
 
+// CABSL's activation graph of this tick: one line per option called, indented by its depth,
+// with its state, times and the arguments that differ from their default, and its variables.
+void printActivationGraph(const Behavior& root, const Blackboard& bb) {
+  for (const ActivationEntry& e : activationGraph(root, &bb)) {
+    std::string args;
+    for (const auto& a : e.arguments) args += (args.empty() ? "  " : ", ") + a;
+    std::printf("  %*soption %s: %s (option %.2f s, state %.2f s)%s\n", 2 * e.depth, "", e.option.c_str(),
+                e.state.c_str(), e.optionTime, e.stateTime, args.c_str());
+  }
+}
+
 int tick(const std::string& file, const std::string& worldFile, int ticks, double rate, const std::string& main) {
   Session session;
   Diagnostics diag;
@@ -80,6 +93,7 @@ int tick(const std::string& file, const std::string& worldFile, int ticks, doubl
     Status s = agent.tick(t * dt, nullptr, &log);
     std::printf("tick %-4d t=%6.2fs  %-8s %s\n", t, t * dt, std::string(toString(s)).c_str(),
                 agent.root() ? activePaths(*agent.root()).c_str() : "-");
+    if (agent.root()) printActivationGraph(*agent.root(), agent.blackboard());
     for (const auto& l : log.lines) std::printf("%s\n", l.c_str());
     last = s;
   }

@@ -1,5 +1,6 @@
 // The shipped state machines (trees/nao2012_*.xml) build and run against stand-in skills with
-// the names and ports they assume; the real skills come from the skill plugins.
+// the names and ports of the real skills (the plugins are not loaded here; the scenarios in
+// tests/tactics/ run the same machines on the real skills).
 #include <catch2/catch.hpp>
 
 #include "unit/fsm/fsm_test_support.hpp"
@@ -14,9 +15,9 @@ using namespace libero::test;
 namespace {
 
 struct World {
-  bool penalized = false, fallen = false, ballSeen = false, awayFromGoal = true;
+  bool penalized = false, fallen = false, ballSeen = false, atGoal = false;
   double ballDistance = 5;
-  std::vector<std::string> log;  // "start:WalkToBall(0.8)", "halt:WalkToBall(1)"
+  std::vector<std::string> log;  // "start:ApproachBall", "halt:ApproachBall"
 };
 World* gWorld = nullptr;
 
@@ -24,85 +25,65 @@ class StandInCondition final : public SyncSkill {
  public:
   explicit StandInCondition(NodeConfig& c) : SyncSkill(c) {
     if (c.binding("distance")) distance_ = c.input<double>("distance");
-    if (c.binding("tolerance")) tolerance_ = c.input<double>("tolerance");
   }
 
  private:
   Status evaluate(TickContext& ctx) override {
     const World& w = *gWorld;
     const std::string& id = info().id;
-    bool r = id == "IsPenalized"            ? w.penalized
-             : id == "HasFallen"            ? w.fallen
-             : id == "BallSeen"             ? w.ballSeen
-             : id == "BallLost"             ? !w.ballSeen
-             : id == "BallCloserThan"       ? w.ballSeen && w.ballDistance < distance_.get(ctx)
-             : id == "AwayFromGoalPosition" ? w.awayFromGoal && tolerance_.get(ctx) > 0
-                                            : false;
+    bool r = id == "Penalized"                      ? w.penalized
+             : id == "Fallen"                       ? w.fallen
+             : id == "BallSeen" || id == "BallKnown" ? w.ballSeen
+             : id == "BallNear" ? w.ballSeen && w.ballDistance < distance_.get(ctx)
+                                : false;
     return r ? Status::Success : Status::Failure;
   }
-  Input<double> distance_, tolerance_;
+  Input<double> distance_;
 };
 
-// Runs until its goal holds: WalkToBall at the ball, GoToGoalPosition in position, Kick and
-// GetUp after two ticks; Stand, LookAround and TrackBall never finish.
+// Runs until its goal holds: ApproachBall at the ball, WalkToPose at the goal, CheckAndStandUp
+// when standing, Kick after two ticks; the others never finish.
 class StandInAction final : public Skill {
  public:
-  explicit StandInAction(NodeConfig& c) : Skill(c) {
-    if (c.binding("speed")) speed_ = c.input<double>("speed");
-  }
+  explicit StandInAction(NodeConfig& c) : Skill(c) {}
 
  private:
-  std::string label(TickContext& ctx) const {
-    return info().id + (info().id == "WalkToBall" ? "(" + formatValue(speed_.get(ctx)) + ")" : "");
-  }
   Status onStart(TickContext& ctx) override {
-    gWorld->log.push_back("start:" + label(ctx));
+    gWorld->log.push_back("start:" + info().id);
     ticks_ = 0;
     return onRunning(ctx);
   }
   Status onRunning(TickContext&) override {
     const std::string& id = info().id;
     ++ticks_;
-    if (id == "WalkToBall") return gWorld->ballDistance < 0.1 ? Status::Success : Status::Running;
-    if (id == "GoToGoalPosition") return gWorld->awayFromGoal ? Status::Running : Status::Success;
-    if (id == "Kick" || id == "GetUp") return ticks_ >= 2 ? Status::Success : Status::Running;
+    if (id == "ApproachBall") return gWorld->ballDistance < 0.1 ? Status::Success : Status::Running;
+    if (id == "CheckAndStandUp") return gWorld->fallen ? Status::Running : Status::Success;
+    if (id == "Kick") return ticks_ >= 2 ? Status::Success : Status::Running;
+    if (id == "WalkToPose") return gWorld->atGoal ? Status::Success : Status::Running;
     return Status::Running;
   }
-  void onHalted(TickContext& ctx) override { gWorld->log.push_back("halt:" + label(ctx)); }
-  Input<double> speed_;
+  void onHalted(TickContext&) override { gWorld->log.push_back("halt:" + info().id); }
   int ticks_ = 0;
 };
 
+NodeManifest manifest(const char* id, NodeCategory category, std::vector<PortSpec> ports = {}) {
+  return {id, category, "stand-in", std::move(ports), {}, "test", 0, 0};
+}
+
 void addStandIns(Registry& r) {
-  for (const char* id : {"IsPenalized", "HasFallen", "BallSeen", "BallLost"})
-    r.addSkill<StandInCondition>({id, NodeCategory::Condition, "stand-in", {}, {}, "test", 0, 0});
-  r.addSkill<StandInCondition>({"BallCloserThan",
-                                NodeCategory::Condition,
-                                "stand-in",
-                                {inputPort("distance", ValueType::Double, "m")},
-                                {},
-                                "test",
-                                0,
-                                0});
+  for (const char* id : {"Penalized", "Fallen", "BallSeen", "BallKnown"})
+    r.addSkill<StandInCondition>(manifest(id, NodeCategory::Condition));
   r.addSkill<StandInCondition>(
-      {"AwayFromGoalPosition",
-       NodeCategory::Condition,
-       "stand-in",
-       {inputPort("tolerance", ValueType::Double, "m", std::string("0.3"))},
-       {},
-       "test",
-       0,
-       0});
-  for (const char* id : {"Stand", "LookAround", "Kick", "GetUp", "GoToGoalPosition", "TrackBall"})
-    r.addSkill<StandInAction>({id, NodeCategory::Action, "stand-in", {}, {}, "test", 0, 0});
-  r.addSkill<StandInAction>({"WalkToBall",
-                             NodeCategory::Action,
-                             "stand-in",
-                             {inputPort("speed", ValueType::Double, "m/s", std::string("0.5"))},
-                             {},
-                             "test",
-                             0,
-                             0});
+      manifest("BallNear", NodeCategory::Condition,
+               {inputPort("distance", ValueType::Double, "m", std::string("0.5"))}));
+  for (const char* id : {"Stand", "Stop", "ScanForBall", "LookAtBall", "CheckAndStandUp"})
+    r.addSkill<StandInAction>(manifest(id, NodeCategory::Action));
+  r.addSkill<StandInAction>(manifest("WalkToPose", NodeCategory::Action,
+                                     {inputPort("target", ValueType::Pose2, "pose")}));
+  for (const char* id : {"ApproachBall", "Kick"})
+    r.addSkill<StandInAction>(
+        manifest(id, NodeCategory::Action,
+                 {inputPort("target", ValueType::Vec2, "kick target", std::string("4.5;0"))}));
 }
 
 std::string readTree(const std::string& name) {
@@ -153,7 +134,7 @@ TEST_CASE(
   CHECK(r.states == std::vector<std::string>{"initial", "seeBall_far1", "seeBall_far2",
                                              "seeBall_far3", "seeBall_far4", "atBall", "kick",
                                              "initial"});
-  CHECK(std::find(r.world.log.begin(), r.world.log.end(), "start:WalkToBall(0.8)") !=
+  CHECK(std::find(r.world.log.begin(), r.world.log.end(), "start:ApproachBall") !=
         r.world.log.end());
   CHECK(std::find(r.world.log.begin(), r.world.log.end(), "start:Kick") != r.world.log.end());
 }
@@ -168,7 +149,7 @@ TEST_CASE("Example nao2012_field_player: penalized and fallen override every sta
   r.tick();
   CHECK(r.f.root().detail() == "penalized");
   CHECK(r.world.log.back() == "start:Stand");
-  CHECK(std::find(r.world.log.begin(), r.world.log.end(), "halt:WalkToBall(1)") !=
+  CHECK(std::find(r.world.log.begin(), r.world.log.end(), "halt:ApproachBall") !=
         r.world.log.end());
   r.tick(5);
   CHECK(r.f.root().detail() == "penalized");
@@ -178,19 +159,30 @@ TEST_CASE("Example nao2012_field_player: penalized and fallen override every sta
   r.world.fallen = true;
   r.tick();
   CHECK(r.f.root().detail() == "fallen");
-  r.world.fallen = false;  // GetUp finishes after two ticks
+  r.world.fallen = false;  // CheckAndStandUp succeeds, and the next tick sees action_done
   r.tick(3);
   CHECK(r.f.root().detail() == "initial");
 }
 
 TEST_CASE("Example nao2012_goalie: initial, then badPos and goodPos in turn", "[fsm][examples]") {
   Run r("nao2012_goalie.xml");
+  // The away-from-position condition is Lua on the world keys self_x, self_y.
+  auto place = [&](double x, double y) {
+    r.f.blackboard->set(r.f.schema.find("self_x"), x);
+    r.f.blackboard->set(r.f.schema.find("self_y"), y);
+  };
+  place(-3.0, 0.5);
   r.tick(25);
   CHECK(r.f.root().detail() == "badPos");
-  r.world.awayFromGoal = false;
+  r.world.atGoal = true;
+  place(-4.2, 0.0);
   r.tick(3);
   CHECK(r.f.root().detail() == "goodPos");
-  r.world.awayFromGoal = true;
+  place(-4.2, 0.25);  // within the tolerance (0.3 m): stays
+  r.tick(2);
+  CHECK(r.f.root().detail() == "goodPos");
+  r.world.atGoal = false;
+  place(-4.2, 0.4);
   r.tick(2);
   CHECK(r.f.root().detail() == "badPos");
   r.world.penalized = true;

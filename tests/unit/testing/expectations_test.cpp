@@ -115,12 +115,10 @@ TEST_CASE("param: the composed value, with overrides and flags", "[scenario][exp
 TEST_CASE("state: the state machine's state when it ran that tick", "[scenario][expect]") {
   const std::string text =
       "scenario: t\nrun: {behavior: ../../trees/nao2012_goalie.xml}\nduration: 3\nmocks:\n"
-      "  - {skill: IsPenalized, result: [FAILURE]}\n  - {skill: HasFallen, result: [FAILURE]}\n"
-      "  - {skill: AwayFromGoalPosition, result: [FAILURE]}\n  - {skill: Stand, result: "
-      "[RUNNING]}\n"
-      "  - {skill: LookAround, result: [RUNNING]}\n  - {skill: GoToGoalPosition, result: "
-      "[RUNNING]}\n"
-      "  - {skill: TrackBall, result: [RUNNING]}\n  - {skill: GetUp}\nexpect:\n";
+      "  - {skill: Penalized, result: [FAILURE]}\n  - {skill: Fallen, result: [FAILURE]}\n"
+      "  - {skill: Stand, result: [RUNNING]}\n  - {skill: ScanForBall, result: [RUNNING]}\n"
+      "  - {skill: WalkToPose, result: [RUNNING]}\n  - {skill: LookAtBall, result: [RUNNING]}\n"
+      "  - {skill: Stop}\n  - {skill: CheckAndStandUp}\nexpect:\n";
   CHECK(support::run(text + "  - {at: 1, state: {machine: Goalie, is: initial}}\n  - {at: 2.5, "
                             "state: {machine: Goalie, is: badPos}}\n")
             .passed());

@@ -51,11 +51,9 @@ TEST_CASE("a state machine or state that does not exist is an error", "[scenario
   const std::string head =
       "scenario: t\nrun: {behavior: ../../trees/nao2012_goalie.xml}\nexpect:\n";
   const std::string mocks =
-      "mocks:\n  - {skill: IsPenalized}\n  - {skill: HasFallen}\n  - {skill: "
-      "AwayFromGoalPosition}\n"
-      "  - {skill: Stand}\n  - {skill: LookAround}\n  - {skill: GoToGoalPosition}\n  - {skill: "
-      "TrackBall}\n"
-      "  - {skill: GetUp}\n";
+      "mocks:\n  - {skill: Penalized}\n  - {skill: Fallen}\n  - {skill: Stand}\n"
+      "  - {skill: ScanForBall}\n  - {skill: WalkToPose}\n  - {skill: LookAtBall}\n"
+      "  - {skill: Stop}\n  - {skill: CheckAndStandUp}\n";
   auto e =
       firstError(head + "  - {at_end: {state: {machine: Goalie, is: goodPoss}}}\n" + mocks);
   CHECK(e.rfind("test.yaml:4:44: error: state machine 'Goalie' has no state 'goodPoss'", 0) ==
