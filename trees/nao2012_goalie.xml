@@ -35,7 +35,7 @@
     <State name="goodPos">
       <Transition>
         <Goto state="badPos"
-              if="(self_x - position.x)^2 + (self_y - position.y)^2 > tolerance^2"/>
+              if="(self_x - position['x'])^2 + (self_y - position['y'])^2 > tolerance^2"/>
       </Transition>
       <Action><Stop/><LookAtBall/></Action>
     </State>

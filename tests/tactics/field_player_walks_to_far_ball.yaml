@@ -12,6 +12,6 @@ expect:
   - {always: {within: 1.9, motion: special}}
   - {eventually: {after: 2.0, within: 2.5, state: {machine: FieldPlayer, is: seeBall_far2}}}
   - {always: {after: 2.5, state: {machine: FieldPlayer, is: seeBall_far2}}}
-  - {always: {after: 2.5, active: "FieldPlayer/ApproachBall"}}
+  - {always: {after: 2.5, active: "seeBall_far2/ApproachBall"}}
   - {at_end: {motion: walk}}
   - {never: {state: {machine: FieldPlayer, is: kick}}}

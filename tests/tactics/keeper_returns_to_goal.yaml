@@ -15,4 +15,4 @@ expect:
   - {at: 3.0, motion: walk}
   - {eventually: {after: 4.0, within: 4.2, state: {machine: Goalie, is: goodPos}}}
   - {always: {after: 4.2, not_active: "*/WalkToPose"}}
-  - {always: {after: 4.2, active: "Goalie/LookAtBall"}}
+  - {always: {after: 4.2, active: "goodPos/LookAtBall"}}
