@@ -31,8 +31,8 @@ class StandInCondition final : public SyncSkill {
   Status evaluate(TickContext& ctx) override {
     const World& w = *gWorld;
     const std::string& id = info().id;
-    bool r = id == "Penalized"                      ? w.penalized
-             : id == "Fallen"                       ? w.fallen
+    bool r = id == "Penalized"                       ? w.penalized
+             : id == "Fallen"                        ? w.fallen
              : id == "BallSeen" || id == "BallKnown" ? w.ballSeen
              : id == "BallNear" ? w.ballSeen && w.ballDistance < distance_.get(ctx)
                                 : false;
