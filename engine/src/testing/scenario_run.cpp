@@ -194,6 +194,8 @@ ScenarioResult runScenario(ScenarioData& d) {
           break;
       }
     }
+    // The tick's motion command moves the robot: one simulator step.
+    if (physics) physics->act(agent.command());
   }
   // Expectations whose moment never came (at 12 s in a 10 s run, a window after the end).
   for (auto& tr : tracked) {
