@@ -10,3 +10,11 @@ add_test(NAME strategy_attacker_beats_baseline
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wins_on_average.sh $<TARGET_FILE:libero> 1 2 3 4 5)
 set_tests_properties(strategy_attacker_beats_baseline PROPERTIES LABELS strategy TIMEOUT 300
   ENVIRONMENT "MATCH_ARGS=--no-watch --half 90 --home ${PROJECT_SOURCE_DIR}/roles/libero_attacker.yaml;MIN_GOAL_DIFFERENCE=2")
+
+# The state-machine striker (roles/libero_fsm.yaml: the shipped team with trees/striker_fsm.xml
+# as its strikers) plays: it must win three matches of 150 s halves on aggregate (measured: 8
+# goals, 4 conceded, on seeds 1-3).
+add_test(NAME strategy_fsm_striker_scores
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wins_on_average.sh $<TARGET_FILE:libero> 1 2 3)
+set_tests_properties(strategy_fsm_striker_scores PROPERTIES LABELS strategy TIMEOUT 120
+  ENVIRONMENT "MATCH_ARGS=--no-watch --half 150 --home ${PROJECT_SOURCE_DIR}/roles/libero_fsm.yaml")

@@ -150,8 +150,6 @@ ScenarioResult runScenario(ScenarioData& d) {
     o.conceded = world.scoreOpponent - opponentAtStart;
     activePath(*agent.root(), active);
     result.finalStatus = o.status;
-    // The tick's command moves the robot: one simulator step (the next tick senses its result).
-    if (physics) physics->act(agent.command());
 
     for (std::size_t i = 0; i < machines.size(); ++i)
       if (int k = stateIndexIn(*machines[i], o.cycle); k >= 0)
@@ -196,6 +194,8 @@ ScenarioResult runScenario(ScenarioData& d) {
           break;
       }
     }
+    // The tick's motion command moves the robot: one simulator step (the next tick senses it).
+    if (physics) physics->act(agent.command());
   }
   // Expectations whose moment never came (at 12 s in a 10 s run, a window after the end).
   for (auto& tr : tracked) {
