@@ -16,6 +16,7 @@ namespace libero::testing {
 struct WorldPatch {
   std::optional<Pose2> self;
   std::optional<Vec2> ball, ballVelocity;
+  std::optional<Vec2> teamBall;  // a teammate's sighting, fresh every cycle
   std::optional<bool> ballSeen;
   std::optional<std::vector<Pose2>> teammates, opponents;
   std::optional<GameState> gameState;
@@ -24,9 +25,9 @@ struct WorldPatch {
   std::optional<bool> penalized, fallen, kickoffOwn;
   std::optional<int> half;
   bool empty() const {
-    return !self && !ball && !ballVelocity && !ballSeen && !teammates && !opponents && !gameState &&
-           !scoreOwn && !scoreOpponent && !timeLeft && !penalized && !fallen && !kickoffOwn &&
-           !half;
+    return !self && !ball && !ballVelocity && !teamBall && !ballSeen && !teammates && !opponents &&
+           !gameState && !scoreOwn && !scoreOpponent && !timeLeft && !penalized && !fallen &&
+           !kickoffOwn && !half;
   }
 };
 

@@ -150,6 +150,8 @@ ScenarioResult runScenario(ScenarioData& d) {
     o.conceded = world.scoreOpponent - opponentAtStart;
     activePath(*agent.root(), active);
     result.finalStatus = o.status;
+    // The tick's command moves the robot: one simulator step (the next tick senses its result).
+    if (physics) physics->act(agent.command());
 
     for (std::size_t i = 0; i < machines.size(); ++i)
       if (int k = stateIndexIn(*machines[i], o.cycle); k >= 0)

@@ -41,6 +41,11 @@ void applyPatch(const WorldPatch& p, WorldModel& w) {
   if (p.fallen) w.fallen = *p.fallen;
   if (p.kickoffOwn) w.kickoffOwn = *p.kickoffOwn;
   if (p.half) w.half = *p.half;
+  if (p.teamBall) {
+    // Reported by the first teammate (or, with none placed, the number after the own one).
+    const int from = w.teammates.empty() ? w.number % 7 + 1 : w.teammates.front().number;
+    w.teamBalls = {TeamBallObservation{from, *p.teamBall, 1.0, 0.0}};
+  }
 }
 
 void advanceScriptedWorld(WorldModel& w, double time, double dt) {
