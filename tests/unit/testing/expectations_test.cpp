@@ -161,9 +161,19 @@ TEST_CASE("at: an expectation whose moment is after the run fails", "[scenario][
   CHECK(f.actual.find("the run ended first") != std::string::npos);
 }
 
-// [!mayfail]: the mocked striker does not yet score on sim2d with the real skills loaded (the
-// pending scenario of tests/tactics/pending/); the check stays visible in every run.
-TEST_CASE("goal: a goal on sim2d within the window", "[scenario][expect][sim2d][!mayfail]") {
+TEST_CASE("blackboard: a number compared with an operator", "[scenario][expect]") {
+  // From (0, 0) the ball at (2, 0.5) is 2.06 m away.
+  CHECK(support::run(striker(kFar, "  - {at: 0, blackboard: {key: ball_distance, is: \"> 2\"}}\n"))
+            .passed());
+  auto f = onlyFailure(
+      support::run(striker(kFar, "  - {at: 0, blackboard: {key: ball_distance, is: \"< 1\"}}\n")));
+  CHECK(f.expected == "ball_distance < 1");
+  CHECK(f.actual.rfind("ball_distance = 2.06", 0) == 0);
+}
+
+// The goal falls only if the runner sends each tick's command to the simulator: before it did,
+// the robot stood where it was placed and this failed.
+TEST_CASE("goal: a goal on sim2d within the window", "[scenario][expect][sim2d]") {
   registerSim2dPhysics();
   const std::string text =
       "scenario: t\nrun: {behavior: trees/striker_mini.xml}\nphysics: sim2d\nseed: 3\nduration: "
@@ -173,4 +183,17 @@ TEST_CASE("goal: a goal on sim2d within the window", "[scenario][expect][sim2d][
   CHECK(support::run(text + "  - {eventually: {within: 20, goal: scored}}\n").passed());
   auto f = onlyFailure(support::run(text + "  - {eventually: {within: 20, goal: conceded}}\n"));
   CHECK(f.actual.find("1 scored, 0 conceded") != std::string::npos);
+}
+
+TEST_CASE("sim2d: the tick's command moves the robot", "[scenario][sim2d]") {
+  registerSim2dPhysics();
+  // Walking behind a ball 1 m ahead brings the robot within 0.4 m of it.
+  const std::string text =
+      "scenario: t\nrun: {behavior: trees/striker_mini.xml}\nphysics: sim2d\nduration: 6\n"
+      "world: {number: 3, self: [0, 0, 0], ball: [1, 0]}\n" +
+      std::string(support::kStrikerMocks) + "expect:\n";
+  CHECK(support::run(text + "  - {never: {within: 0.5, blackboard: {key: ball_distance, is: "
+                            "\"< 0.4\"}}}\n  - {eventually: {within: 6, blackboard: {key: "
+                            "ball_distance, is: \"< 0.4\"}}}\n")
+            .passed());
 }

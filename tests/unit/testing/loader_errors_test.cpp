@@ -56,10 +56,8 @@ TEST_CASE("a state machine or state that does not exist is an error", "[scenario
       "  - {skill: Stand}\n  - {skill: LookAround}\n  - {skill: GoToGoalPosition}\n  - {skill: "
       "TrackBall}\n"
       "  - {skill: GetUp}\n";
-  auto e =
-      firstError(head + "  - {at_end: {state: {machine: Goalie, is: goodPoss}}}\n" + mocks);
-  CHECK(e.rfind("test.yaml:4:44: error: state machine 'Goalie' has no state 'goodPoss'", 0) ==
-        0);
+  auto e = firstError(head + "  - {at_end: {state: {machine: Goalie, is: goodPoss}}}\n" + mocks);
+  CHECK(e.rfind("test.yaml:4:44: error: state machine 'Goalie' has no state 'goodPoss'", 0) == 0);
   CHECK(e.find("did you mean 'goodPos'?") != std::string::npos);
   e = firstError(head + "  - {at_end: {state: {machine: Keeper, is: goodPos}}}\n" + mocks);
   CHECK(e.find("no state machine 'Keeper'") != std::string::npos);
@@ -119,6 +117,16 @@ TEST_CASE("a wrong value type names what was expected", "[scenario][errors]") {
   CHECK(e.find("'called' must be a count") != std::string::npos);
   e = firstError(support::striker("{ball: [1, 0]}", "  - {never: {motion: sprint}}\n"));
   CHECK(e.find("unknown motion 'sprint'") != std::string::npos);
+  e = firstError(support::striker("{ball: [1, 0], team_ball: 2}", "  - {status: running}\n"));
+  CHECK(e.find("team_ball must be [x, y] in metres") != std::string::npos);
+}
+
+TEST_CASE("a blackboard comparison on an entry that is not a number is an error",
+          "[scenario][errors]") {
+  auto e = firstError(support::striker(
+      "{ball: [1, 0]}", "  - {at_end: {blackboard: {key: game_state, is: \"> 2\"}}}\n"));
+  CHECK(e.find("test.yaml:13:") == 0);
+  CHECK(e.find("'> 2' compares a number, but game_state is a string") != std::string::npos);
 }
 
 TEST_CASE("a Lua mock expression with an unknown name is an error", "[scenario][errors][lua]") {

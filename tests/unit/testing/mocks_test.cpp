@@ -50,10 +50,11 @@ TEST_CASE("mock calls record the input ports' values", "[scenario][mock]") {
 }
 
 TEST_CASE("a path mock replaces every skill whose path matches", "[scenario][mock]") {
-  auto r = support::run(kPass +
-                        "mocks:\n  - {path: \"*/Deliver/*\", result: [FAILURE]}\n  - {skill: "
-                        "Pass}\n  - {skill: Shoot}\n"
-                        "expect:\n  - {at_tick: 2, status: failure}\n  - {at_tick: 5, status: failure}\n");
+  auto r = support::run(
+      kPass +
+      "mocks:\n  - {path: \"*/Deliver/*\", result: [FAILURE]}\n  - {skill: "
+      "Pass}\n  - {skill: Shoot}\n"
+      "expect:\n  - {at_tick: 2, status: failure}\n  - {at_tick: 5, status: failure}\n");
   INFO(r.str());
   CHECK(r.passed());
   // One attempt per tick: three passes, then the shot, twice over.

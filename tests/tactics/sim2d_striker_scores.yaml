@@ -1,7 +1,7 @@
 # A micro-match on sim2d: the mocked striker walks behind the ball and kicks it at the goal;
 # with one still opponent off the line of the shot, the goal falls within 20 s.
 scenario: striker scores on sim2d
-run: {behavior: ../trees/striker_mini.xml}
+run: {behavior: trees/striker_mini.xml}
 physics: sim2d
 seed: 3
 world:

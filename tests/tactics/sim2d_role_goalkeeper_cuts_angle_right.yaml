@@ -1,0 +1,14 @@
+# On sim2d the ball lies to the keeper's right, in front of the penalty area: the keeper moves
+# along its line toward that side (it cuts the shooting angle) and stays in front of its goal.
+scenario: shipped goalkeeper moves toward a ball on its right on sim2d
+run: {role: ../../roles/goalkeeper.yaml}
+physics: sim2d
+world:
+  number: 1
+  self: [-4.2, 0.0, 0.0]
+  ball: [-2.5, -2.2]
+duration: 5
+expect:
+  - {eventually: {within: 5, blackboard: {key: self_y, is: "< -0.25"}}}
+  - {always: {blackboard: {key: self_x, is: "< -3.5"}}}
+  - {always: {active: "*/Hold/*"}}
