@@ -89,16 +89,17 @@ TEST_CASE("a Lua mock returning something else fails its node and is traced",
 TEST_CASE("the same scenario gives the same result every run", "[scenario][determinism]") {
   registerSim2dPhysics();
   Diagnostics diag;
-  auto s = Scenario::load(support::tacticsFile("pending/sim2d_striker_scores.yaml"), diag);
+  auto s = Scenario::load(support::tacticsFile("sim2d_striker_scores.yaml"), diag);
   INFO(diag.str());
   REQUIRE(s);
   auto a = s->run();
   auto b = s->run();
-  auto c = runScenarioFile(support::tacticsFile("pending/sim2d_striker_scores.yaml"));
-  // Determinism, not the outcome: the scenario itself is pending (tests/tactics/pending/).
+  auto c = runScenarioFile(support::tacticsFile("sim2d_striker_scores.yaml"));
+  CHECK(a.passed());
   CHECK(a.str() == b.str());
   CHECK(a.str() == c.str());
   REQUIRE(a.calls["Kick"].size() == b.calls["Kick"].size());
+  CHECK_FALSE(a.calls["Kick"].empty());  // it kicked: the comparison below compares something
   for (std::size_t i = 0; i < a.calls["Kick"].size(); ++i)
     CHECK(a.calls["Kick"][i].tick == c.calls["Kick"][i].tick);
 }
