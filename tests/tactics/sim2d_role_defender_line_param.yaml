@@ -8,7 +8,7 @@ world:
   number: 2
   self: [-2.5, 0.0, 0.0]
   ball: [2.0, 0.0]
-  teammates: [[1.8, 0.0, 0.0]]
+  teammates: [[1.8, 0.6, -1.57]]
 duration: 9
 expect:
   - {eventually: {within: 9, blackboard: {key: self_x, is: "> -1.0"}}}

@@ -71,7 +71,13 @@ class Sim2dPhysics final : public Physics {
 
   double period() const override { return sim_.dt(); }
 
-  void sense(WorldModel& out) override { sim2d::toWorldModel(sim_, 0, number_, out, &filter_); }
+  void sense(WorldModel& out) override {
+    sim2d::toWorldModel(sim_, 0, number_, out, &filter_);
+    // The simulator perceives once when it is made, with every robot at its default pose and
+    // the ball at the centre, before the scenario places them. A sighting as old as the
+    // simulator is from then, not from the scenario's situation: the ball was never seen.
+    if (out.ballAge >= sim_.state().time - 1e-9) out.ballAge = 1e9;
+  }
 
   void act(const MotionCommand& command) override {
     sim_.setCommand(0, number_ - 1, command);
