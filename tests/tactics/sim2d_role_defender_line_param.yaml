@@ -1,5 +1,6 @@
 # A role parameter moves the defender: with the ball in the opponent half the defender holds
-# the line defender.line_x; raised to -0.5 it walks up to it from deep in its half.
+# the line defender.line_x; raised to -0.5 it walks up to it from deep in its half (after
+# finding the ball: it starts without a ball estimate).
 scenario: shipped defender holds a raised defensive line (defender.line_x) on sim2d
 run: {role: ../../roles/defender.yaml}
 physics: sim2d
@@ -13,4 +14,5 @@ duration: 9
 expect:
   - {eventually: {within: 9, blackboard: {key: self_x, is: "> -1.0"}}}
   - {always: {blackboard: {key: self_x, is: "< 0"}}}
-  - {always: {active: "*/OffTheBall/*"}}
+  - {eventually: {within: 3, active: "*/OffTheBall/*"}}
+  - {never: {active: "*/PassOrKick/*"}}
