@@ -12,6 +12,12 @@ namespace libero::testing {
 
 namespace {
 
+// How far behind the ball `walk_to: ball` stops (robot centre to ball centre). sim2d kicks a
+// ball at most 0.35 m in front of the robot centre and touches it at 0.2 m; at 0.3 m the
+// perceived ball's noise and the localisation error often left the true ball out of reach, so
+// the mocked striker stood behind it kicking the air. 0.25 m keeps a margin both ways.
+constexpr double kKickStandOff = 0.25;
+
 // Returns the scripted statuses (per activation: the list restarts when the node starts
 // again, the last entry repeats) or its Lua expression's answer, and records each call.
 class MockSkill final : public Behavior {
@@ -85,11 +91,11 @@ class MockSkill final : public Behavior {
       case M::WalkTo: c.walkTo(m.motionPose); break;
       case M::WalkToBall:
         if (w) {
-          // Behind the ball, facing the opponent goal.
+          // Behind the ball, facing the opponent goal, at kKickStandOff from its centre.
           const Vec2 goal = w->opponentGoal();
           const double aim = std::atan2(goal.y() - w->ballField.y(), goal.x() - w->ballField.x());
-          c.walkTo({w->ballField.x() - 0.3 * std::cos(aim), w->ballField.y() - 0.3 * std::sin(aim),
-                    aim});
+          c.walkTo({w->ballField.x() - kKickStandOff * std::cos(aim),
+                    w->ballField.y() - kKickStandOff * std::sin(aim), aim});
         }
         break;
       case M::KickGoal:
