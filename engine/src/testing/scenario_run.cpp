@@ -149,6 +149,7 @@ ScenarioResult runScenario(ScenarioData& d) {
     o.scored = world.scoreOwn - ownAtStart;
     o.conceded = world.scoreOpponent - opponentAtStart;
     activePath(*agent.root(), active);
+    for (const Behavior* b : active) trace.markReached(b->info().index);
     result.finalStatus = o.status;
     // The tick's command moves the robot: one simulator step (the next tick senses its result).
     if (physics) physics->act(agent.command());

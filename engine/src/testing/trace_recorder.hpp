@@ -4,6 +4,7 @@
 #include <libero/node.hpp>
 #include <libero/trace.hpp>
 
+#include <cstdint>
 #include <cstdio>
 #include <deque>
 #include <string>
@@ -45,6 +46,11 @@ class TraceRecorder final : public TraceSink {
 
   std::vector<std::string> recent() const { return {events_.begin(), events_.end()}; }
   const std::vector<bool>& reached() const { return reached_; }
+  // A node seen RUNNING at the end of a tick: reached even if no status event named it
+  // (a node that stays RUNNING from its first tick on emits none).
+  void markReached(std::uint32_t index) {
+    if (index < reached_.size()) reached_[index] = true;
+  }
 
  private:
   void push(std::string text) {
