@@ -1,5 +1,10 @@
 // Every load error of a tactics file names file:line:col (1-based) and what was expected.
+#include <libero/roles.hpp>
+
 #include "tactics_support.hpp"
+
+#include <filesystem>
+#include <fstream>
 
 using namespace libero;
 using libero::test::TacticsRig;
@@ -243,4 +248,59 @@ TEST_CASE("a script reading an unknown key is an error with did-you-mean", "[par
       rig.errors(),
       Catch::Contains("tactics.yaml:3:18: error: unknown flag or key 'time_lef' in 'time_lef < 60' "
                       "(did you mean 'time_left'?)"));
+}
+
+TEST_CASE("a tuner's Lua condition reading an unknown flag is an error with did-you-mean",
+          "[params][errors]") {
+  TacticsRig rig;
+  rig.scripts.define("isDesprate and ball_x > 0", {"isDesprate", "ball_x"},
+                     [](auto& v) { return v[0] != 0 && v[1] > 0; });
+  REQUIRE_FALSE(rig.load(std::string(kParams) + R"(director:
+  flags:
+    isDesperate: {when: penalized}
+tuners:
+  - name: Pressing
+    when: "isDesprate and ball_x > 0"
+    set: {walk.max_speed: 0.4}
+)"));
+  CHECK_THAT(rig.errors(),
+             Catch::Contains("tactics.yaml:9:11: error: unknown flag or key 'isDesprate' in "
+                             "'isDesprate and ball_x > 0' (did you mean 'isDesperate'?)"));
+}
+
+// The role layer as a match applies it: a role file read by loadRole, its params: checked
+// against the declared parameters at their own file:line:col, nothing applied on error.
+TEST_CASE("a role file's unknown, ill-typed or out-of-range parameter is an error at its value",
+          "[params][errors][layers]") {
+  TacticsRig rig;
+  rig.mustLoad(kParams);
+  const auto dir = std::filesystem::temp_directory_path() / "libero_params_role_errors";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "defender.yaml").string();
+  std::ofstream(dir / "defender.xml") << "<root/>\n";  // loadRole checks that it exists
+  {
+    std::ofstream out(path);
+    out << "role: Defender\n"
+           "behavior: defender.xml\n"
+           "params:\n"
+           "  walk.max_sped: 0.3\n"
+           "  defender.line_x: 9\n"
+           "  walk.max_speed: fast\n";
+  }
+  RoleDef role;
+  Diagnostics d;
+  REQUIRE(loadRole(path, role, d));
+  std::map<std::string, ParamText> values;
+  for (const auto& [name, s] : role.params) values[name] = {s.value, s.where};
+  CHECK_FALSE(rig.composer->setRoleLayer(values, d));
+  std::filesystem::remove_all(dir);
+  const std::string e = d.str();
+  CHECK_THAT(e, Catch::Contains(path + ":4:18: error: role sets unknown parameter "
+                                       "'walk.max_sped' (did you mean 'walk.max_speed'?)"));
+  CHECK_THAT(e, Catch::Contains(path + ":5:20: error: role value 9 of 'defender.line_x' is "
+                                       "outside its range [-4.5, 4.5] m"));
+  CHECK_THAT(e, Catch::Contains(path + ":6:19: error: 'fast' is not a double (parameter "
+                                       "'walk.max_speed')"));
+  rig.compose(0);
+  CHECK(rig.number("defender.line_x") == -2.0);  // nothing of the failed layer applied
 }
