@@ -4,6 +4,7 @@
 #include <libero/tactics.hpp>
 #include <libero/world_keys.hpp>
 
+#include "params/tactics_data.hpp"
 #include "script/script_compiler.hpp"
 
 #include <benchmark/benchmark.h>
@@ -103,15 +104,38 @@ void run(benchmark::State& state, int perTuner, bool lua) {
                                                          benchmark::Counter::kAvgIterations);
 }
 
+// What Lua itself costs in the Lua-flag case: the ten flag conditions evaluated directly, with no
+// director, tuners or composition around them.
+void BM_LuaFlagConditionsAlone(benchmark::State& state) {
+  Robot r;
+  std::string error;
+  if (!r.setUp(10, true, error)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  const auto& flags = r.tactics->data().flags;
+  const test::HeapCount heap;
+  for (auto _ : state) {
+    bool all = true;
+    for (const auto& f : flags) all = f.when.eval(r.ctx) && all;
+    benchmark::DoNotOptimize(all);
+  }
+  state.counters["allocs_per_tick"] = benchmark::Counter(static_cast<double>(heap.allocations()),
+                                                         benchmark::Counter::kAvgIterations);
+}
+
 void BM_Baseline_DefaultsOnly(benchmark::State& s) { run(s, -1, false); }
 void BM_Compose_10Tuners_10Setpoints(benchmark::State& s) { run(s, 10, false); }
 void BM_Compose_10Tuners_50Setpoints(benchmark::State& s) { run(s, 50, false); }
 void BM_Compose_LuaFlags_10Tuners_10Setpoints(benchmark::State& s) { run(s, 10, true); }
+void BM_Compose_LuaFlags_10Tuners_50Setpoints(benchmark::State& s) { run(s, 50, true); }
 
 BENCHMARK(BM_Baseline_DefaultsOnly);
 BENCHMARK(BM_Compose_10Tuners_10Setpoints);
 BENCHMARK(BM_Compose_10Tuners_50Setpoints);
 BENCHMARK(BM_Compose_LuaFlags_10Tuners_10Setpoints);
+BENCHMARK(BM_Compose_LuaFlags_10Tuners_50Setpoints);
+BENCHMARK(BM_LuaFlagConditionsAlone);
 
 }  // namespace
 
