@@ -11,6 +11,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 
 using namespace libero;
@@ -19,14 +21,15 @@ namespace {
 
 constexpr int kDefender = 2;  // player number; robot 1 is a teammate that stands by the ball
 
-// sim2d driving only the defender: the teammate and the opponents stand where they were placed.
+// sim2d driving team 0 (the defender and a teammate that only stands and sends its team
+// messages); the opponents stand where they were placed.
 // `opponentGoals` is added to what the defender perceives (the match score), as the sim2d
 // physics of scenarios does with `score:`.
 class DefenderOnSim2d final : public Platform {
  public:
   DefenderOnSim2d(sim2d::SimConfig config, int opponentGoals)
       : sim(std::move(config), 11), opponentGoals_(opponentGoals) {}
-  std::vector<RobotId> robots() const override { return {{0, kDefender}}; }
+  std::vector<RobotId> robots() const override { return {{0, 1}, {0, kDefender}}; }
   double period() const override { return sim.dt(); }
   double time() const override { return sim.time(); }
   void sense(const RobotId& r, WorldModel& out) override {
@@ -72,9 +75,10 @@ const Registry& shippedSkills() {
 }
 
 // The ball in the opponent half (2.5, 1.0) with a teammate standing just behind it (so the
-// teammate, not the defender, leads the attack), three opponents in front so that
-// isCounterOpportunity (at most one opponent seen) stays off, the defender at x = -1 facing the
-// ball. 120 s left in the half; `opponentGoals` 1 makes the team behind.
+// teammate, not the defender, leads the attack), three opponents in front, the defender at
+// x = -1 facing the
+// ball (isCounterOpportunity is pinned off below). 120 s left in the half; `opponentGoals` 1
+// makes the team behind.
 RunResult play(int opponentGoals, double seconds, double windowFrom) {
   Diagnostics diag;
   TeamDef def;
@@ -83,7 +87,19 @@ RunResult play(int opponentGoals, double seconds, double windowFrom) {
   REQUIRE(loadRole(LIBERO_SOURCE_DIR "/roles/defender.yaml", role, diag));
   def.roles["defender"] = role;
   def.tactics = LIBERO_SOURCE_DIR "/roles/tactics.yaml";
-  def.robots = {{kDefender, "defender", {}}};
+  // The teammate stands (Sleep) and its team messages report its time to the ball, so the
+  // defender does not lead the attack (LeadsAttack) and positions off the ball.
+  const auto dir = std::filesystem::temp_directory_path() / "libero_desperate_defender";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "stand.xml")
+      << R"(<root BTCPP_format="4" main_tree_to_execute="TeammateWaits">
+  <BehaviorTree ID="TeammateWaits"><Sleep msec="1000000"/></BehaviorTree></root>
+)";
+  std::ofstream(dir / "stand.yaml") << "role: Stand\nbehavior: stand.xml\n";
+  RoleDef stand;
+  REQUIRE(loadRole((dir / "stand.yaml").string(), stand, diag));
+  def.roles["stand"] = stand;
+  def.robots = {{1, "stand", {}}, {kDefender, "defender", {}}};
   TeamRuntime team(0, def, shippedSkills());
   const bool built = team.build(diag);
   INFO(diag.str());
@@ -94,17 +110,21 @@ RunResult play(int opponentGoals, double seconds, double windowFrom) {
   config.game.halfDuration = 120;
   DefenderOnSim2d platform(config, opponentGoals);
   sim2d::Sim& sim = platform.sim;
-  sim.placeRobot(0, 0, {2.2, 1.0, 0.0});
+  sim.placeRobot(0, 0, {2.5, 1.35, -M_PI / 2});  // beside the ball: it must not hide it
   sim.placeRobot(0, kDefender - 1, {-1.0, 0.0, std::atan2(1.0, 3.5)});
   sim.placeRobot(1, 0, {3.5, -1.0, M_PI});
-  sim.placeRobot(1, 1, {3.5, 0.5, M_PI});
-  sim.placeRobot(1, 2, {3.8, 2.0, M_PI});
+  sim.placeRobot(1, 1, {3.5, -0.2, M_PI});
+  sim.placeRobot(1, 2, {3.5, 0.6, M_PI});
   sim.placeBall({2.5, 1.0});
   sim.setGameState(sim2d::GameState::Playing);
   sim.step();  // every robot has perceived the situation before the first tick
 
   Match match(platform, {&team});
-  TeamRobot& defender = team.robots().front();
+  TeamRobot& defender = *team.robot(kDefender);
+  // The counter-attack flag reads opponents_seen, which at 4.5 m is a draw of the detection
+  // probability (and the defender turns away from them): pinned off, so that only the score
+  // differs between the runs and isDesperate is what moves the line.
+  REQUIRE(defender.composer->forceFlag("isCounterOpportunity", false));
   const SlotId desperate = team.schema().find("isDesperate");
   const SlotId counter = team.schema().find("isCounterOpportunity");
   RunResult out;
@@ -146,8 +166,8 @@ TEST_CASE(
     "desperate on sim2d: behind late, the defender's mean x advances and the desperate "
     "tuners win",
     "[params][scenario][sim2d]") {
-  // 6 s of play; the mean over the last 4 s (after the defender has turned and started walking).
-  const double seconds = 6, windowFrom = 2;
+  // 8 s of play; the mean over the last 5 s (after the defender has turned and started walking).
+  const double seconds = 8, windowFrom = 3;
   const RunResult level = play(0, seconds, windowFrom);
   const RunResult behind = play(1, seconds, windowFrom);
   INFO("mean x over [" << windowFrom << ", " << seconds << "] s: level " << level.meanX
@@ -161,9 +181,9 @@ TEST_CASE(
   CHECK(level.falls == 0);
   CHECK(behind.falls == 0);
 
-  // Measured (seed 11): level -1.78 (walking back to the line at -2.5), behind 0.43 (walking up to
-  // the line at 1.5, at the Pressing speed). The margin is half the measured difference: a
-  // LineDefense that moved the line by less than a metre, or a defender that ignored it, fails.
+  // Measured (seed 11): level -2.12 (back on the line at -2.5), behind 0.77 (walking up to the
+  // line at 1.5 at the Pressing speed): 2.9 m apart. The margin, 1 m, is about a third of that: a
+  // LineDefense that moved the line by less, or a defender that ignored it, fails.
   CHECK(behind.meanX > level.meanX + 1.0);
 
   // The composed parameters of the last desperate tick: the paper's three tuners are the winners.
