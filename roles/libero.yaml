@@ -6,7 +6,7 @@ roles:
   defender: defender.yaml
   striker: striker.yaml
 tactics: tactics.yaml
-assignment: fixed
+assignment: dynamic_striker
 robots:
   - {number: 1, role: goalkeeper}
   - {number: 2, role: defender}
