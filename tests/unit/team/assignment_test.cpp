@@ -88,6 +88,34 @@ TEST_CASE(
   for (auto& r : g.team->robots()) CHECK(r.inbox.drops().total() == 0);
 }
 
+TEST_CASE("dynamic_striker: a robot playing the keep role never strikes and is never swapped",
+          "[team][assignment][sim2d]") {
+  Game g("dynamic_striker", 0.0, {"goalkeeper", "defender", "striker"},
+         {{"hysteresis", "0.5"}, {"keep", "goalkeeper"}});
+  std::mt19937 rng(5);
+  int keeperCycles = 0, swaps = 0;
+  std::string lastStriker;
+  for (int cycle = 0; cycle < 30 * 40; ++cycle) {
+    if (cycle % 120 == 60) {  // the ball lands next to the keeper every second time
+      std::uniform_real_distribution<double> x(-4, 4), y(-2.5, 2.5);
+      const Vec2 ball = (cycle / 120) % 2 ? Vec2(-4.0, 0.2) : Vec2(x(rng), y(rng));
+      g.platform->sim.placeBall(ball);
+    }
+    if (g.platform->sim.gameState() != sim2d::GameState::Playing)
+      g.platform->sim.setGameState(sim2d::GameState::Playing);
+    g.match->cycle();
+    keeperCycles += g.team->robots()[0].role == "goalkeeper";
+    CHECK(g.count("goalkeeper") == 1);
+    for (auto& r : g.team->robots())
+      if (r.role == "striker" && std::to_string(r.number) != lastStriker) {
+        if (!lastStriker.empty()) ++swaps;
+        lastStriker = std::to_string(r.number);
+      }
+  }
+  CHECK(keeperCycles == 30 * 40);  // robot 1 kept the goal, even with the ball at its feet
+  CHECK(swaps >= 1);               // while the field players still swapped the striker role
+}
+
 TEST_CASE("dynamic_striker: with messages cut every robot keeps a role and keeps moving",
           "[team][assignment][sim2d]") {
   Game g("dynamic_striker", 1.0, {"defender", "supporter", "striker"});
@@ -197,6 +225,7 @@ TEST_CASE("assignment: unknown rules, options and missing roles are errors at th
   check("dynamic_strike", {}, "unknown assignment rule 'dynamic_strike'");
   check("dynamic_striker", {{"hysterisis", "1"}}, "did you mean 'hysteresis'");
   check("dynamic_striker", {{"hysteresis", "soon"}}, "expects a number");
+  check("dynamic_striker", {{"keep", "goalie"}}, "needs role 'goalie' (option 'keep')");
   check("captain", {}, "needs role 'attacker'");
   check("zones", {{"zone.1.chase", "0 0 x"}}, "expects 'x0 y0 x1 y1'");
 }

@@ -3,6 +3,8 @@
 // from a teammate that is slower by more than `hysteresis` seconds. Two strikers resolve within
 // one message delay: the slower one (tie: the higher number) yields. Without any fresh message
 // a robot strikes iff it is the closest (with the same hysteresis) of the robots it perceives.
+// Option `keep` names a role that never takes part (usually the goalkeeper): its robots keep it,
+// never strike and do not count as candidates, so the goal is never left empty by a swap.
 #include "team/assignment/options.hpp"
 
 #include <array>
@@ -13,19 +15,21 @@ namespace {
 class DynamicStriker final : public AssignmentRule {
  public:
   DynamicStriker(const TeamDef& team, int number, Diagnostics& diag) : number_(number) {
-    assignment::Options o(team, diag, {"striker", "hysteresis", "walk_speed"});
+    assignment::Options o(team, diag, {"striker", "hysteresis", "walk_speed", "keep"});
     striker_ = o.role("striker", "striker");
+    if (team.assignmentOptions.count("keep")) keep_ = o.role("keep", "");
     hysteresis_ = o.number("hysteresis", 1.0);
     walkSpeed_ = o.number("walk_speed", 0.3);
     const std::string& initial = o.initialRole(number);
     for (const auto& [key, r] : team.roles)
-      if (key != striker_ && fallback_.empty()) fallback_ = key;
+      if (key != striker_ && key != keep_ && fallback_.empty()) fallback_ = key;
     if (!initial.empty() && initial != striker_) fallback_ = initial;
   }
 
   std::string decide(const AssignmentInput& in) override {
     const double now = in.world.time;
     const double mine = in.timeToBall;
+    if (!keep_.empty() && in.role == keep_) return in.role;
     const bool striking = in.role == striker_;
     if (!striking) previous_ = in.role;
     if (!in.inbox.hearsAnyone(now)) return alone(in, striking);
@@ -36,6 +40,7 @@ class DynamicStriker final : public AssignmentRule {
     for (const auto& r : in.world.teammates) {
       const TeamInbox::Entry* e = in.inbox.fresh(r.number, now);
       if (!e || e->message.penalized || r.number < 1 || r.number > 7) continue;
+      if (!keep_.empty() && r.role == keep_) continue;
       auto& seen = since_[static_cast<std::size_t>(r.number)];
       if (r.role == striker_) {
         anyStriker = true;
@@ -69,7 +74,7 @@ class DynamicStriker final : public AssignmentRule {
     if (in.timeToBall >= 1e8) return in.role;  // no ball: nothing to decide on, keep the role
     double best = 1e9;
     for (const auto& r : in.world.teammates)
-      if (!r.fallen)
+      if (!r.fallen && (keep_.empty() || r.role != keep_))
         best = std::min(best, estimateTimeToBall(r.pose, in.world.ballField, walkSpeed_));
     if (striking) return in.timeToBall > best + hysteresis_ ? restore() : striker_;
     if (in.timeToBall < best - hysteresis_) {
@@ -92,7 +97,7 @@ class DynamicStriker final : public AssignmentRule {
   }
 
   int number_;
-  std::string striker_, fallback_, previous_;
+  std::string striker_, keep_, fallback_, previous_;
   double hysteresis_ = 1.0, walkSpeed_ = 0.3, strikerSince_ = -1e9;
   std::array<std::string, 8> lastRole_{};
   std::array<double, 8> since_{-1, -1, -1, -1, -1, -1, -1, -1};
