@@ -1,22 +1,23 @@
 #!/usr/bin/env bash
-# The shipped team must beat the baseline on average over a handful of seeds, so that a
-# regression in strategy fails CI. Usage: wins_on_average.sh LIBERO SEED...
-# Environment (optional): MATCH_ARGS, more `libero match` options (another team, a shorter
-# half); MIN_GOAL_DIFFERENCE, the total goal difference must exceed it (default 0).
+# A team must beat the baseline by a margin over a handful of seeds, so that a regression in
+# strategy fails CI. Usage: wins_on_average.sh LIBERO MIN_TOTAL SEED...
+# MIN_TOTAL is the smallest accepted goal difference summed over the seeds (CMakeLists.txt says
+# how each was chosen). MATCH_ARGS (optional) adds `libero match` options: another home team, a
+# shorter half.
 set -euo pipefail
 libero=$1
-shift
+min_total=$2
+shift 2
 read -r -a extra <<<"${MATCH_ARGS:-}"
-min=${MIN_GOAL_DIFFERENCE:-0}
 total=0
 for seed in "$@"; do
-  line=$("$libero" match --quiet --seed "$seed" "${extra[@]}" | head -1)   # "Libero 3 : 1 Baseline   (seed ...)"
+  line=$("$libero" match --quiet --no-watch --seed "$seed" "${extra[@]}" | head -1)   # "Libero 3 : 1 Baseline   (seed ...)"
   read -r own opp <<<"$(sed -E 's/.* ([0-9]+) : ([0-9]+) .*/\1 \2/' <<<"$line")"
   echo "seed $seed: $own : $opp"
   total=$((total + own - opp))
 done
-echo "goal difference over $# seeds: $total"
-if [ "$total" -le "$min" ]; then
-  echo "FAIL: the team does not beat the baseline by more than $min goals over $# seeds" >&2
+echo "goal difference over $# seeds: $total (at least $min_total required)"
+if [ "$total" -lt "$min_total" ]; then
+  echo "FAIL: the team beats the baseline by less than $min_total goals over $# seeds" >&2
   exit 1
 fi
