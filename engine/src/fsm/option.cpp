@@ -62,11 +62,12 @@ Status Option::onTick(TickContext& ctx) {
   if (!recent(lastActive_, ctx.cycle)) activate(ctx, called);
   if (!called) lastAction_ = Status::Idle;
 
-  copyArguments(ctx.bb());
-  publishBuiltins(ctx);
+  // Most options have no arguments and write no built-in: skip both calls.
+  if (!arguments_.empty()) copyArguments(ctx.bb());
+  if (spec_->builtins.writeAny) publishBuiltins(ctx);
 
   // At most one transition per call; any goto of the common transition skips the state's own.
-  const GotoSpec* g = firstMatch(spec_->common, ctx);
+  const GotoSpec* g = spec_->common.empty() ? nullptr : firstMatch(spec_->common, ctx);
   if (!g) g = firstMatch(state().transitions, ctx);
   if (g) enter(*g, ctx);
 

@@ -57,7 +57,8 @@ class Option final : public Behavior {
   };
 
   const OptionSpec* spec_;
-  std::vector<bool> sticky_;  // per child: an option or SelectOption
+  std::vector<std::uint8_t>
+      sticky_;  // per child: an option or SelectOption (bytes, not bits: read every call)
   std::vector<Value> arguments_;
   std::vector<ArgumentCopy> copied_;
   const Blackboard* copiedInto_ = nullptr;  // the blackboard copied_ refers to (none yet)

@@ -67,6 +67,7 @@ struct BuiltinSlots {
   // clock directly, so a machine whose conditions are all native writes none.
   bool writeStateTime = true, writeOptionTime = true, writeActionDone = true,
        writeActionAborted = true;
+  bool writeAny = true;  // any of the four: one test per call when, as usual, none is written
 };
 
 struct OptionSpec : NodeSpec {

@@ -139,6 +139,7 @@ void OptionCompiler::declareLocals() {
     b.writeOptionTime = ctx.isReferenced(b.optionTime);
     b.writeActionDone = ctx.isReferenced(b.actionDone);
     b.writeActionAborted = ctx.isReferenced(b.actionAborted);
+    b.writeAny = b.writeStateTime || b.writeOptionTime || b.writeActionDone || b.writeActionAborted;
   });
 
   for (std::size_t i = 0; i < arguments_.size(); ++i) {

@@ -8,35 +8,70 @@
 namespace libero {
 
 // Turns byte offsets of a file's text into 1-based line and column.
+//
+// A reader asks for positions in document order (element, its attributes, its children), so
+// the answer is found by walking forward from the previous one: the whole file is scanned once
+// however many positions are asked. A position before the previous one (an error reported out
+// of order, a YAML mark) jumps to the start of its line through a table of line starts, built
+// on first need. Reading a 10,000-node tree used to search that table and recount the columns
+// of the line for every element and attribute.
 class TextPosition {
  public:
-  TextPosition(const std::string& text, std::string file) : text_(&text), file_(std::move(file)) {
-    starts_.push_back(0);
-    for (std::size_t i = 0; i < text.size(); ++i)
-      if (text[i] == '\n') starts_.push_back(i + 1);
-  }
+  TextPosition(const std::string& text, std::string file) : text_(&text), file_(std::move(file)) {}
+
   SourceLocation at(std::ptrdiff_t offset) const {
     if (offset < 0) return {file_, 0, 0};
-    auto it = std::upper_bound(starts_.begin(), starts_.end(), static_cast<std::size_t>(offset));
-    std::size_t line = static_cast<std::size_t>(it - starts_.begin());
-    // Columns count characters as editors do: UTF-8 continuation bytes do not start one.
-    int column = 1;
-    for (std::size_t i = starts_[line - 1]; i < static_cast<std::size_t>(offset) && i < text_->size(); ++i)
-      if ((static_cast<unsigned char>((*text_)[i]) & 0xC0) != 0x80) ++column;
-    return {file_, static_cast<int>(line), column};
+    const std::size_t target = std::min(static_cast<std::size_t>(offset), text_->size());
+    if (target < cursor_.offset) seekLineOf(target);
+    const char* text = text_->data();
+    for (; cursor_.offset < target; ++cursor_.offset) {
+      const auto c = static_cast<unsigned char>(text[cursor_.offset]);
+      if (c == '\n') {
+        ++cursor_.line;
+        cursor_.column = 1;
+      } else if ((c & 0xC0) != 0x80) {
+        ++cursor_.column;  // columns count characters as editors do: UTF-8 continuation bytes do
+                           // not start one
+      }
+    }
+    return {file_, cursor_.line, cursor_.column};
   }
-  // A 1-based line and a 0-based byte column (as yaml-cpp marks count) -> line and character column.
+  // A 1-based line and a 0-based byte column (as yaml-cpp marks count) -> line and character
+  // column.
   SourceLocation atLineByte(int line, int byteColumn) const {
     if (line < 1 || byteColumn < 0) return {file_, 0, 0};
-    if (static_cast<std::size_t>(line) > starts_.size()) return {file_, line, byteColumn + 1};
-    return at(static_cast<std::ptrdiff_t>(starts_[static_cast<std::size_t>(line) - 1]) + byteColumn);
+    const std::vector<std::size_t>& starts = lineStarts();
+    if (static_cast<std::size_t>(line) > starts.size()) return {file_, line, byteColumn + 1};
+    return at(static_cast<std::ptrdiff_t>(starts[static_cast<std::size_t>(line) - 1]) + byteColumn);
   }
   const std::string& file() const { return file_; }
 
  private:
+  struct Cursor {
+    std::size_t offset = 0;
+    int line = 1, column = 1;
+  };
+
+  const std::vector<std::size_t>& lineStarts() const {
+    if (starts_.empty()) {
+      starts_.push_back(0);
+      for (std::size_t i = 0; i < text_->size(); ++i)
+        if ((*text_)[i] == '\n') starts_.push_back(i + 1);
+    }
+    return starts_;
+  }
+  void seekLineOf(std::size_t offset) const {
+    const std::vector<std::size_t>& starts = lineStarts();
+    auto it = std::upper_bound(starts.begin(), starts.end(), offset);
+    const auto line = static_cast<std::size_t>(it - starts.begin());
+    cursor_ = {starts[line - 1], static_cast<int>(line), 1};
+  }
+
   const std::string* text_;  // outlives this object: the reader's input
   std::string file_;
-  std::vector<std::size_t> starts_;
+  // Caches of a const query: where the last answer was, and the line starts.
+  mutable Cursor cursor_;
+  mutable std::vector<std::size_t> starts_;
 };
 
 }  // namespace libero

@@ -14,6 +14,10 @@ namespace {
 
 constexpr int kMaxDepth = 256;
 
+// XML whitespace, without the locale lookup of std::isspace (this runs for every byte of every
+// start tag).
+bool isXmlSpace(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r'; }
+
 class XmlReader {
  public:
   XmlReader(const std::string& text, const std::string& path, Diagnostics& diag)
@@ -26,21 +30,24 @@ class XmlReader {
     pugi::xml_document xml;
     // pugixml is lenient with raw '<', '>' and '&&' in attribute values, which real BT.CPP
     // files contain (`_skipIf="a<2"`), so no pre-processing is needed.
-    pugi::xml_parse_result r = xml.load_buffer(text_.data(), text_.size(), pugi::parse_default, pugi::encoding_utf8);
+    pugi::xml_parse_result r =
+        xml.load_buffer(text_.data(), text_.size(), pugi::parse_default, pugi::encoding_utf8);
     if (!r) {
       diag_.error(pos_.at(r.offset), std::string("malformed XML: ") + r.description());
       return doc;
     }
     pugi::xml_node root = xml.document_element();
     if (std::strcmp(root.name(), "root") != 0) {
-      diag_.error(where(root), std::string("the document element must be <root>, found <") + root.name() + ">");
+      diag_.error(where(root),
+                  std::string("the document element must be <root>, found <") + root.name() + ">");
       return doc;
     }
     for (pugi::xml_attribute a = root.first_attribute(); a; a = a.next_attribute()) {
       if (std::strcmp(a.name(), "BTCPP_format") == 0) {
         // The syntax's version, not the document's: checked, not kept (writeXml writes "4").
         if (std::strcmp(a.value(), "4") != 0)
-          diag_.error(where(root, a), std::string("BTCPP_format \"") + a.value() + "\" is not supported",
+          diag_.error(where(root, a),
+                      std::string("BTCPP_format \"") + a.value() + "\" is not supported",
                       "Libero reads the BehaviorTree.CPP version 4 format");
       } else if (std::strcmp(a.name(), "main_tree_to_execute") == 0) {
         doc.mainTree = a.value();
@@ -57,7 +64,8 @@ class XmlReader {
           diag_.error(where(n), "<include> needs a path attribute");
           continue;
         }
-        if (n.attribute("ros_pkg")) diag_.error(where(n, n.attribute("ros_pkg")), "ros_pkg includes are not supported");
+        if (n.attribute("ros_pkg"))
+          diag_.error(where(n, n.attribute("ros_pkg")), "ros_pkg includes are not supported");
         doc.includes.push_back({"path", p.value(), where(n, p)});
         continue;
       }
@@ -89,7 +97,8 @@ class XmlReader {
     for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling())
       if (c.type() == pugi::node_element) def.children.push_back(element(c, depth + 1));
     // Port descriptions in a TreeNodesModel are the element's text.
-    if (children == 0 && (def.tag == "input_port" || def.tag == "output_port" || def.tag == "inout_port") &&
+    if (children == 0 &&
+        (def.tag == "input_port" || def.tag == "output_port" || def.tag == "inout_port") &&
         !def.attribute("description")) {
       std::string text = n.text().get();
       if (!text.empty()) def.attributes.push_back({"description", text, def.where});
@@ -125,9 +134,9 @@ class XmlReader {
         continue;
       }
       if (c == '>') break;
-      if (!std::isspace(static_cast<unsigned char>(text_[i - 1])) || text_.compare(i, nameLen, a.name()) != 0) continue;
+      if (!isXmlSpace(text_[i - 1]) || text_.compare(i, nameLen, a.name()) != 0) continue;
       std::size_t j = i + nameLen;
-      while (j < text_.size() && std::isspace(static_cast<unsigned char>(text_[j]))) ++j;
+      while (j < text_.size() && isXmlSpace(text_[j])) ++j;
       if (j < text_.size() && text_[j] == '=') {
         from = j;
         return pos_.at(static_cast<std::ptrdiff_t>(i));
