@@ -30,12 +30,19 @@ std::optional<std::string> referencedKey(const std::string& value, const std::st
   return std::nullopt;
 }
 
+// The size a by-slot table grows to so that it holds `slot`: at least doubled, since a build
+// adds slots one at a time (growing by one each time was 2% of building a 10,000-node tree).
+std::size_t grownSize(SlotId slot, std::size_t schemaSize) {
+  return std::max<std::size_t>({std::size_t{slot} + 1, schemaSize, 2 * std::size_t{slot}, 64});
+}
+
 }  // namespace
 
 bool isHookAttribute(std::string_view name) {
   if (name.empty() || name[0] != '_') return false;  // the common case, without a set lookup
-  static const std::set<std::string_view> names = {"_failureIf", "_successIf", "_skipIf", "_while",
-                                                   "_onSuccess", "_onFailure", "_onHalted", "_post"};
+  static const std::set<std::string_view> names = {"_failureIf", "_successIf", "_skipIf",
+                                                   "_while",     "_onSuccess", "_onFailure",
+                                                   "_onHalted",  "_post"};
   return names.count(name) > 0;
 }
 
@@ -45,14 +52,20 @@ bool isReservedAttribute(std::string_view name) {
 
 // ---------------------------------------------------------------------------------------------
 
-Builder::Builder(const Registry& registry, BlackboardSchema& schema, ParamTable& params, Diagnostics& diag)
-    : registry_(registry), schema_(schema), params_(params), diag_(diag), data_(std::make_unique<ProgramData>()) {
+Builder::Builder(const Registry& registry, BlackboardSchema& schema, ParamTable& params,
+                 Diagnostics& diag)
+    : registry_(registry),
+      schema_(schema),
+      params_(params),
+      diag_(diag),
+      data_(std::make_unique<ProgramData>()) {
   data_->scripts = makeLuaScriptCompiler();
   data_->params = &params_;
   scopes_.push_back({"", {}, false, {}});
 }
 
-void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id, const std::string& path) {
+void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id,
+                       const std::string& path) {
   spec.info.id = id;
   const AttributeDef* name = def.attribute("name");
   spec.info.name = name ? name->value : id;
@@ -95,7 +108,8 @@ const NodeDef* Builder::definition(const std::string& id) const {
 static std::string_view instanceName(const NodeDef& d) {
   if (const AttributeDef* n = d.attribute("name")) return n->value;
   const std::string_view tag = d.tag;
-  if (tag == "SubTree" || tag == "Action" || tag == "Condition" || tag == "Control" || tag == "Decorator") {
+  if (tag == "SubTree" || tag == "Action" || tag == "Condition" || tag == "Control" ||
+      tag == "Decorator") {
     if (const AttributeDef* id = d.attribute("ID")) return id->value;
   }
   return tag;
@@ -168,7 +182,8 @@ void Builder::addDocuments(const std::vector<Document>& docs) {
         continue;
       }
       if (registry_.find(id->value)) {
-        diag_.error(id->where, "definition ID '" + id->value + "' is already the name of a registered node");
+        diag_.error(id->where,
+                    "definition ID '" + id->value + "' is already the name of a registered node");
         continue;
       }
       auto [it, inserted] = definitions_.emplace(id->value, &def);
@@ -195,26 +210,30 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
       diag_.error(def.where, "<SubTree> needs an ID attribute naming the tree to run");
       return nullptr;
     }
-    if (!def.children.empty()) diag_.error(def.children.front().where, "<SubTree> takes no children");
+    if (!def.children.empty())
+      diag_.error(def.children.front().where, "<SubTree> takes no children");
     const NodeSpec* spec = compileReference(id->value, def, path);
     // Its own pre/post-conditions run in the caller's scope (BT.CPP §5).
     if (spec) hooks(def, const_cast<NodeSpec*>(spec)->hooks);
     return spec;
   }
   std::string id = def.tag;
-  const bool explicitForm = def.tag == "Action" || def.tag == "Condition" || def.tag == "Control" || def.tag == "Decorator";
+  const bool explicitForm = def.tag == "Action" || def.tag == "Condition" || def.tag == "Control" ||
+                            def.tag == "Decorator";
   if (explicitForm) {
     const AttributeDef* a = def.attribute("ID");
     // <Condition if="..."/>: the script condition, not the explicit form of a registered node.
-    if (!a && findNodeCompiler(def.tag)) return (*findNodeCompiler(def.tag))(def, def.tag, path, *this);
+    if (!a && findNodeCompiler(def.tag))
+      return (*findNodeCompiler(def.tag))(def, def.tag, path, *this);
     if (!a) {
       diag_.error(def.where, "<" + def.tag + "> needs an ID attribute naming the node");
       return nullptr;
     }
     id = a->value;
   } else if (const AttributeDef* a = def.attribute("ID")) {
-    diag_.error(a->where, "<" + def.tag + "> is already a node ID; an ID attribute is only allowed on "
-                          "<Action>, <Condition>, <Control>, <Decorator> and <SubTree>");
+    diag_.error(a->where, "<" + def.tag +
+                              "> is already a node ID; an ID attribute is only allowed on "
+                              "<Action>, <Condition>, <Control>, <Decorator> and <SubTree>");
   }
   if (const NodeCompiler* nc = findNodeCompiler(id)) return (*nc)(def, id, path, *this);
   const NodeKind* kind = registry_.find(id);
@@ -235,11 +254,12 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
   if (n < m.minChildren || (m.maxChildren >= 0 && n > m.maxChildren)) {
     std::string expected = m.maxChildren == 0   ? "no children"
                            : m.maxChildren == 1 ? "exactly 1 child"
-                           : m.maxChildren < 0  ? "at least " + std::to_string(m.minChildren) + " child" +
-                                                     (m.minChildren == 1 ? "" : "ren")
-                                                : std::to_string(m.minChildren) + " to " + std::to_string(m.maxChildren) + " children";
-    diag_.error(def.where, std::string(toString(m.category)) + " '" + id + "' takes " + expected + ", found " +
-                               std::to_string(n));
+                           : m.maxChildren < 0  ? "at least " + std::to_string(m.minChildren) +
+                                                     " child" + (m.minChildren == 1 ? "" : "ren")
+                                               : std::to_string(m.minChildren) + " to " +
+                                                     std::to_string(m.maxChildren) + " children";
+    diag_.error(def.where, std::string(toString(m.category)) + " '" + id + "' takes " + expected +
+                               ", found " + std::to_string(n));
   }
   auto* spec = makeSpec<KindSpec>(def, id, path);
   spec->kind = kind;
@@ -247,7 +267,8 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
   if (kind->check) kind->check(def, spec->ports, diag_);
   for (const auto& p : m.params) {
     if (params_.declare(p) == kNoParam)
-      diag_.error(def.where, "parameter '" + p.name + "' of " + id + " clashes in type with another declaration");
+      diag_.error(def.where, "parameter '" + p.name + "' of " + id +
+                                 " clashes in type with another declaration");
   }
   hooks(def, spec->hooks);
   const std::vector<std::string> paths = childPaths(path, def.children);
@@ -258,7 +279,8 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
   return spec;
 }
 
-const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& callSite, const std::string& path) {
+const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& callSite,
+                                          const std::string& path) {
   const NodeDef* def = definition(id);
   if (!def) {
     diag_.error(callSite.where, "unknown tree '" + id + "'", didYouMean(id, definitionIds()));
@@ -266,7 +288,8 @@ const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& 
   }
   if (std::find(stack_.begin(), stack_.end(), id) != stack_.end()) {
     std::string cycle;
-    for (auto it = std::find(stack_.begin(), stack_.end(), id); it != stack_.end(); ++it) cycle += *it + " -> ";
+    for (auto it = std::find(stack_.begin(), stack_.end(), id); it != stack_.end(); ++it)
+      cycle += *it + " -> ";
     diag_.error(callSite.where, "cyclic reference: " + cycle + id);
     return nullptr;
   }
@@ -282,8 +305,10 @@ const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& 
     if (isReservedAttribute(a.name) || !isPortName(a.name)) continue;
     Remap r;
     r.where = a.where;
-    if (auto key = referencedKey(a.value, a.name)) r.parentKey = *key;
-    else r.literal = a.value, r.isLiteral = true;
+    if (auto key = referencedKey(a.value, a.name))
+      r.parentKey = *key;
+    else
+      r.literal = a.value, r.isLiteral = true;
     remaps[a.name] = r;
   }
   if (&callSite != def) applyModel(id, callSite, remaps, autoremap);
@@ -300,8 +325,8 @@ const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& 
 }
 
 // TreeNodesModel SubTree entries: defaults for absent ports, and mandatory ports.
-void Builder::applyModel(const std::string& id, const NodeDef& callSite, std::map<std::string, Remap>& remaps,
-                         bool autoremap) {
+void Builder::applyModel(const std::string& id, const NodeDef& callSite,
+                         std::map<std::string, Remap>& remaps, bool autoremap) {
   auto it = models_.find(id);
   if (it == models_.end() || autoremap) return;
   for (const auto& port : it->second->children) {
@@ -309,43 +334,51 @@ void Builder::applyModel(const std::string& id, const NodeDef& callSite, std::ma
     if (name.empty() || remaps.count(name)) continue;
     const AttributeDef* def = port.attribute("default");
     if (!def) {
-      diag_.error(callSite.where, "<SubTree ID=\"" + id + "\"> is missing the mandatory port '" + name + "'",
+      diag_.error(callSite.where,
+                  "<SubTree ID=\"" + id + "\"> is missing the mandatory port '" + name + "'",
                   "declared in the TreeNodesModel at " + port.where.str());
       continue;
     }
     Remap r;
     r.where = def->where;
-    if (auto key = referencedKey(def->value, name)) r.parentKey = *key;
-    else r.literal = def->value, r.isLiteral = true;
+    if (auto key = referencedKey(def->value, name))
+      r.parentKey = *key;
+    else
+      r.literal = def->value, r.isLiteral = true;
     remaps[name] = r;
   }
 }
 
 // ---- blackboard scopes ------------------------------------------------------------------------
 
-void Builder::pushScope(const std::string& prefix, std::map<std::string, Remap> remaps, bool autoremap) {
+void Builder::pushScope(const std::string& prefix, std::map<std::string, Remap> remaps,
+                        bool autoremap) {
   scopes_.push_back({prefix, std::move(remaps), autoremap, {}});
 }
 
 void Builder::popScope() { scopes_.pop_back(); }
 
-SlotId Builder::declareChecked(const std::string& qualified, ValueType type, Scope scope, const SourceLocation& where) {
+SlotId Builder::declareChecked(const std::string& qualified, ValueType type, Scope scope,
+                               const SourceLocation& where) {
   SlotId id = schema_.declare(qualified, type, scope);
   if (id == kNoSlot) {
     SlotId existing = schema_.find(qualified);
     const bool known = existing < firstUse_.size() && firstUse_[existing];
-    diag_.error(where, "blackboard entry '" + qualified + "' is used here as " + std::string(toString(type)) +
-                           " but it is a " + std::string(toString(schema_.info(existing).type)) + " entry",
+    diag_.error(where,
+                "blackboard entry '" + qualified + "' is used here as " +
+                    std::string(toString(type)) + " but it is a " +
+                    std::string(toString(schema_.info(existing).type)) + " entry",
                 known ? "first declared at " + firstUse_[existing]->str() : std::string());
     return kNoSlot;
   }
   // Indexed by slot: a map node per bound key was a large part of the build.
-  if (id >= firstUse_.size()) firstUse_.resize(std::max<std::size_t>(id + 1, schema_.size()));
+  if (id >= firstUse_.size()) firstUse_.resize(grownSize(id, schema_.size()));
   if (!firstUse_[id]) firstUse_[id] = where;
   return id;
 }
 
-SlotId Builder::resolve(std::size_t level, std::string key, ValueType type, const SourceLocation& where, bool create) {
+SlotId Builder::resolve(std::size_t level, std::string key, ValueType type,
+                        const SourceLocation& where, bool create) {
   if (!key.empty() && key[0] == '@') {
     level = 0;
     key = key.substr(1);
@@ -393,7 +426,8 @@ SlotId Builder::resolve(std::size_t level, std::string key, ValueType type, cons
 
 // A literal remap (`speed="0.5"` on a SubTree) is a local entry holding that value, typed by its
 // first typed use; without one, the literal's own form decides (int, double, else string).
-SlotId Builder::literalSlot(const std::string& local, const Remap& remap, ValueType type, const SourceLocation& where) {
+SlotId Builder::literalSlot(const std::string& local, const Remap& remap, ValueType type,
+                            const SourceLocation& where) {
   SlotId existing = schema_.find(local);
   if (existing != kNoSlot) return declareChecked(local, type, Scope::Subtree, where);
   ValueType t = type;
@@ -421,7 +455,7 @@ SlotId Builder::key(const std::string& k, ValueType type, const SourceLocation& 
 
 void Builder::markReferenced(SlotId slot) {
   if (slot == kNoSlot) return;
-  if (slot >= referenced_.size()) referenced_.resize(std::max<std::size_t>(slot + 1, schema_.size()));
+  if (slot >= referenced_.size()) referenced_.resize(grownSize(slot, schema_.size()));
   referenced_[slot] = true;
 }
 
