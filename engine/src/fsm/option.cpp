@@ -120,15 +120,20 @@ void Option::publishBuiltins(TickContext& ctx) const {
 }
 
 const GotoSpec* Option::firstMatch(const std::vector<GotoSpec>& gotos, TickContext& ctx) {
-  for (const GotoSpec& g : gotos)
-    if (holds(g, ctx)) return &g;
+  for (const GotoSpec& g : gotos) {
+    // Native comparisons inline; holds() (which may catch a script error) for the rest.
+    const bool yes =
+        g.builtin.valid()
+            ? g.builtin.test(ctx.time - stateStart_, ctx.time - optionStart_,
+                             lastAction_ == Status::Success, lastAction_ == Status::Failure)
+            : holds(g, ctx);
+    if (yes) return &g;
+  }
   return nullptr;
 }
 
+// A goto's condition node or script (firstMatch tests the native conditions itself).
 bool Option::holds(const GotoSpec& g, TickContext& ctx) {
-  if (g.builtin.valid())
-    return g.builtin.test(ctx.time - stateStart_, ctx.time - optionStart_,
-                          lastAction_ == Status::Success, lastAction_ == Status::Failure);
   if (g.conditionNode >= 0) {
     // A condition node answers each time it is asked: SUCCESS is true, anything else false; it is
     // never left running between evaluations.
