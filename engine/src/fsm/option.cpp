@@ -62,11 +62,12 @@ Status Option::onTick(TickContext& ctx) {
   if (!recent(lastActive_, ctx.cycle)) activate(ctx, called);
   if (!called) lastAction_ = Status::Idle;
 
-  copyArguments(ctx.bb());
-  publishBuiltins(ctx);
+  // Most options have no arguments and write no built-in: skip both calls.
+  if (!arguments_.empty()) copyArguments(ctx.bb());
+  if (spec_->builtins.writeAny) publishBuiltins(ctx);
 
   // At most one transition per call; any goto of the common transition skips the state's own.
-  const GotoSpec* g = firstMatch(spec_->common, ctx);
+  const GotoSpec* g = spec_->common.empty() ? nullptr : firstMatch(spec_->common, ctx);
   if (!g) g = firstMatch(state().transitions, ctx);
   if (g) enter(*g, ctx);
 
@@ -119,15 +120,20 @@ void Option::publishBuiltins(TickContext& ctx) const {
 }
 
 const GotoSpec* Option::firstMatch(const std::vector<GotoSpec>& gotos, TickContext& ctx) {
-  for (const GotoSpec& g : gotos)
-    if (holds(g, ctx)) return &g;
+  for (const GotoSpec& g : gotos) {
+    // Native comparisons inline; holds() (which may catch a script error) for the rest.
+    const bool yes =
+        g.builtin.valid()
+            ? g.builtin.test(ctx.time - stateStart_, ctx.time - optionStart_,
+                             lastAction_ == Status::Success, lastAction_ == Status::Failure)
+            : holds(g, ctx);
+    if (yes) return &g;
+  }
   return nullptr;
 }
 
+// A goto's condition node or script (firstMatch tests the native conditions itself).
 bool Option::holds(const GotoSpec& g, TickContext& ctx) {
-  if (g.builtin.valid())
-    return g.builtin.test(ctx.time - stateStart_, ctx.time - optionStart_,
-                          lastAction_ == Status::Success, lastAction_ == Status::Failure);
   if (g.conditionNode >= 0) {
     // A condition node answers each time it is asked: SUCCESS is true, anything else false; it is
     // never left running between evaluations.
