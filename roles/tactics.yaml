@@ -2,11 +2,11 @@
 # turn flags into parameter setpoints. After Inha-United's Director–Tuner–Engine: when the team
 # is behind late in the match it pushes its line up, shoots from further out and presses.
 params:
-  defender.line_x: {type: double, default: -2.5, min: -4.5, max: 4.5, unit: m,
+  defender.line_x: {type: double, default: -2.0, min: -4.5, max: 4.5, unit: m,
                     description: "field x of the defender's line (own goal at -4.5)"}
-  striker.shoot_distance: {type: double, default: 2.5, min: 0.5, max: 6.0, unit: m,
+  striker.shoot_distance: {type: double, default: 2.5, min: 0.5, max: 9.0, unit: m,
                            description: "the striker shoots when the goal is at most this far"}
-  walk.max_speed: {type: double, default: 0.25, min: 0.05, max: 0.5, unit: m/s,
+  walk.max_speed: {type: double, default: 0.35, min: 0.05, max: 0.5, unit: m/s,
                    description: "walking speed limit"}
 
 director:

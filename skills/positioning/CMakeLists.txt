@@ -7,7 +7,7 @@ add_library(libero_positioning_skills STATIC
 set_target_properties(libero_positioning_skills PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden)
 target_include_directories(libero_positioning_skills PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(libero_positioning_skills PUBLIC libero::engine PRIVATE libero_warnings)
+target_link_libraries(libero_positioning_skills PUBLIC libero::engine libero_skills_common PRIVATE libero_warnings)
 
 libero_add_plugin(positioning plugin.cpp)
 target_link_libraries(positioning PRIVATE libero_positioning_skills)

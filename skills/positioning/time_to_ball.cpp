@@ -3,6 +3,8 @@
 // striker is the robot with the smallest one.
 #include "skill_support.hpp"
 
+#include <libero_skills/shared_params.hpp>
+
 namespace libero::positioning {
 
 namespace {
@@ -44,7 +46,7 @@ void registerTimeToBall(Registry& r) {
   m.ports = {inputPort("ball", ValueType::Vec2, "the ball, field frame", std::string("{ball_pos}")),
              outputPort("seconds", ValueType::Double, "estimated time to the ball, s",
                         std::string("{time_to_ball}"))};
-  m.params = {param("walk.max_speed", 0.3, 0.05, 0.5, "m/s", "walking speed toward the ball"),
+  m.params = {skills::walkMaxSpeedParam(),
               param("walk.turn_speed", 1.0, 0.1, 3.0, "rad/s", "turning speed on the spot")};
   r.addSkill<TimeToBall>(std::move(m));
 }

@@ -18,14 +18,21 @@ struct ParamSpec {
   std::string description;
 };
 
+// Type, default, range and unit agree (descriptions may differ).
+bool sameDeclaration(const ParamSpec& a, const ParamSpec& b);
+
+// For messages: "[0, 0.5] m/s"; "double default 0.3 in [0, 0.5] m/s".
+std::string describeRange(const ParamSpec& s);
+std::string describeDeclaration(const ParamSpec& s);
+
 using ParamId = std::uint32_t;
 inline constexpr ParamId kNoParam = ~ParamId{0};
 
 // Every parameter known to a program, by id. Built once with the program.
 class ParamTable {
  public:
-  // Adds a spec or returns the id of an identical one; kNoParam if the name exists with
-  // another type.
+  // Adds a spec or returns the id of the same declaration (sameDeclaration); kNoParam if the
+  // name is declared differently.
   ParamId declare(const ParamSpec& spec);
   ParamId find(const std::string& name) const;
   const ParamSpec& spec(ParamId id) const { return specs_[id]; }
@@ -45,7 +52,9 @@ class Parameters {
   explicit Parameters(const ParamTable& table);
   const Value& value(ParamId id) const { return values_[id]; }
   template <class T>
-  const T& get(ParamId id) const { return std::get<T>(values_[id]); }
+  const T& get(ParamId id) const {
+    return std::get<T>(values_[id]);
+  }
   void set(ParamId id, const Value& v) { values_[id] = v; }
   std::size_t size() const { return values_.size(); }
   void resize(const ParamTable& table);  // after the table grew; new entries get their default

@@ -267,8 +267,11 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
   if (kind->check) kind->check(def, spec->ports, diag_);
   for (const auto& p : m.params) {
     if (params_.declare(p) == kNoParam)
-      diag_.error(def.where, "parameter '" + p.name + "' of " + id +
-                                 " clashes in type with another declaration");
+      diag_.error(def.where,
+                  id + " declares parameter '" + p.name + "' as " + describeDeclaration(p) +
+                      ", but it is already declared as " +
+                      describeDeclaration(params_.spec(params_.find(p.name))),
+                  "declarations of one parameter must agree in type, default, range and unit");
   }
   hooks(def, spec->hooks);
   const std::vector<std::string> paths = childPaths(path, def.children);

@@ -21,18 +21,6 @@ std::string_view toString(MergeMode m) {
   return "?";
 }
 
-std::string describeRange(const ParamSpec& s) {
-  if (!isNumeric(s.type)) return std::string(toString(s.type));
-  auto num = [](double d) {
-    if (d <= -1e300) return std::string("-inf");
-    if (d >= 1e300) return std::string("inf");
-    return formatValue(Value(d));
-  };
-  std::string out = "[" + num(s.min) + ", " + num(s.max) + "]";
-  if (!s.unit.empty()) out += " " + s.unit;
-  return out;
-}
-
 namespace tactics_detail {
 
 std::string scalarText(const YAML::Node& n) { return n.IsScalar() ? n.Scalar() : std::string(); }

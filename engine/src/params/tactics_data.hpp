@@ -122,7 +122,5 @@ inline bool inRange(const ParamSpec& s, const Value& v) {
   auto d = numericValue(v);
   return !d || (*d >= s.min && *d <= s.max);
 }
-// "[0, 0.5] m/s" for messages.
-std::string describeRange(const ParamSpec& s);
 
 }  // namespace libero

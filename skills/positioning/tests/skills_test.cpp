@@ -21,10 +21,10 @@ TEST_CASE("TimeToBall: distance over walk.max_speed plus the turn", "[positionin
   rig.world.self = Pose2{0, 0, 0};
   seeBall(rig.world, Vec2(1.5, 0.0));
   REQUIRE(rig.tick() == Status::Success);
-  CHECK(rig.out<double>("time_to_ball") == Approx(5.0));  // 1.5 m / 0.3 m/s, no turn
+  CHECK(rig.out<double>("time_to_ball") == Approx(1.5 / 0.35));  // 1.5 m at 0.35 m/s, no turn
   seeBall(rig.world, Vec2(0.0, 1.5));
   REQUIRE(rig.tick() == Status::Success);
-  CHECK(rig.out<double>("time_to_ball") == Approx(5.0 + M_PI / 2));  // + 90° at 1 rad/s
+  CHECK(rig.out<double>("time_to_ball") == Approx(1.5 / 0.35 + M_PI / 2));  // + 90° at 1 rad/s
   rig.setParam("walk.max_speed", 0.5);
   REQUIRE(rig.tick() == Status::Success);
   CHECK(rig.out<double>("time_to_ball") == Approx(3.0 + M_PI / 2));

@@ -181,8 +181,8 @@ TEST_CASE(
   CHECK(level.falls == 0);
   CHECK(behind.falls == 0);
 
-  // Measured (seed 11): level -2.12 (back on the line at -2.5), behind 0.77 (walking up to the
-  // line at 1.5 at the Pressing speed): 2.9 m apart. The margin, 1 m, is about a third of that: a
+  // Measured (seed 11, when the shipped line was at -2.5; it is -2.0 now): level -2.12 (back on
+  // the line), behind 0.77 (walking up to the line at 1.5 at the Pressing speed): 2.9 m apart. The margin, 1 m, is about a third of that: a
   // LineDefense that moved the line by less, or a defender that ignored it, fails.
   CHECK(behind.meanX > level.meanX + 1.0);
 

@@ -55,14 +55,14 @@ void runDesperateScenario(ScriptCompiler* scripts) {
   const SlotId desperate = schema.find("isDesperate"),
                counter = schema.find("isCounterOpportunity");
   const std::vector<Step> steps = {
-      {0.0, 0, 0, 600, -1.0, 3, false, false, -2.5, 2.5, 0.25, "level, early: defaults"},
-      {0.5, 0, 1, 400, -1.0, 3, false, false, -2.5, 2.5, 0.25, "behind but early"},
+      {0.0, 0, 0, 600, -1.0, 3, false, false, -2.0, 2.5, 0.35, "level, early: defaults"},
+      {0.5, 0, 1, 400, -1.0, 3, false, false, -2.0, 2.5, 0.35, "behind but early"},
       {1.0, 0, 1, 170, -1.0, 3, true, false, 1.5, 4.0, 0.5,
        "behind late: LineDefense, Finishing, Pressing"},
       {1.5, 1, 1, 169, -1.0, 3, true, false, 1.5, 4.0, 0.5, "equaliser: held (set 0.5 s ago)"},
       {2.5, 1, 1, 168, -1.0, 3, true, false, 1.5, 4.0, 0.5, "still held"},
-      {3.0, 1, 1, 167, -1.0, 3, false, false, -2.5, 2.5, 0.25, "2 s after it was set: cleared"},
-      {3.5, 1, 2, 166, -1.0, 3, false, false, -2.5, 2.5, 0.25,
+      {3.0, 1, 1, 167, -1.0, 3, false, false, -2.0, 2.5, 0.35, "2 s after it was set: cleared"},
+      {3.5, 1, 2, 166, -1.0, 3, false, false, -2.0, 2.5, 0.35,
        "behind again 0.5 s later: held clear"},
       {5.0, 1, 2, 165, -1.0, 3, true, false, 1.5, 4.0, 0.5, "hold over: desperate again"},
       {5.5, 1, 2, 164, 0.8, 1, true, true, 1.5, 4.0, 0.5,
@@ -70,7 +70,7 @@ void runDesperateScenario(ScriptCompiler* scripts) {
       {6.0, 2, 2, 163, 0.8, 1, true, true, 1.5, 4.0, 0.5, "equaliser, held"},
       {7.0, 2, 2, 162, 0.3, 2, false, true, 0.0, 3.0, 0.45,
        "not desperate; counter holds by hysteresis"},
-      {7.5, 2, 2, 161, -0.2, 2, false, false, -2.5, 2.5, 0.25,
+      {7.5, 2, 2, 161, -0.2, 2, false, false, -2.0, 2.5, 0.35,
        "ball back in our half: counter off"},
   };
   for (const Step& s : steps) {
@@ -131,7 +131,7 @@ TEST_CASE("protecting a lead: min keeps the line back, blend halves toward a slo
   ctx.params = &rig.values;
   composer.compose(ctx, rig.values);
   CHECK(rig.number("defender.line_x") == -3.5);          // min(-1.0 from the role, -3.5)
-  CHECK(rig.number("walk.max_speed") == Approx(0.225));  // 0.25 + 0.5 * (0.2 - 0.25)
+  CHECK(rig.number("walk.max_speed") == Approx(0.275));  // 0.35 + 0.5 * (0.2 - 0.35)
 }
 
 TEST_CASE("Lua: a computed setpoint follows the ball, and a flag's syntax error names its place",

@@ -104,12 +104,12 @@ TEST_CASE("param: the composed value, with overrides and flags", "[scenario][exp
   CHECK(support::run(head + "flags: {isDesperate: true}\n" + body +
                      "  - {at_end: {param: {name: walk.max_speed, is: 0.5}}}\n")
             .passed());
-  CHECK(support::run(head + "params: {walk.max_speed: 0.35}\n" + body +
-                     "  - {at_end: {param: {name: walk.max_speed, is: 0.35}}}\n")
+  CHECK(support::run(head + "params: {walk.max_speed: 0.3}\n" + body +
+                     "  - {at_end: {param: {name: walk.max_speed, is: 0.3}}}\n")
             .passed());
   auto f = onlyFailure(
-      support::run(head + body + "  - {at_end: {param: {name: walk.max_speed, is: 0.35}}}\n"));
-  CHECK(f.actual == "walk.max_speed = 0.25");
+      support::run(head + body + "  - {at_end: {param: {name: walk.max_speed, is: 0.3}}}\n"));
+  CHECK(f.actual == "walk.max_speed = 0.35");
 }
 
 TEST_CASE("state: the state machine's state when it ran that tick", "[scenario][expect]") {
@@ -128,7 +128,7 @@ TEST_CASE("state: the state machine's state when it ran that tick", "[scenario][
 
 TEST_CASE("intention: an arbitrator's current option", "[scenario][expect]") {
   const std::string text =
-      "scenario: t\nrun: {behavior: ../../trees/attacker_strategy.xml}\nticks: 5\nmocks:\n"
+      "scenario: t\nrun: {behavior: trees/paper_attacker.xml}\nticks: 5\nmocks:\n"
       "  - {skill: HasBall, result: [FAILURE]}\n  - {skill: BallSeen, result: [SUCCESS]}\n"
       "  - {skill: GoodPassingPosition, result: [FAILURE]}\n  - {skill: DribbleAlongTouchline}\n"
       "  - {skill: TurnToMiddle}\n  - {skill: Kick}\n  - {skill: ApproachBall, result: [RUNNING]}\n"
