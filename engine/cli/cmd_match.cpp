@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 namespace libero::cli {
@@ -116,9 +117,14 @@ int runMatch(const MatchOptions& o) {
       return 1;
     }
   }
+  std::ostringstream reloadNews;  // what a reload reports, printed above the progress line
   while (!match.finished()) {
     if (!o.control.empty()) server.poll([&](const std::string& line) { return control.execute(line); });
-    if (o.watch) reloader.poll(std::cerr);
+    if (o.watch) reloader.poll(reloadNews);
+    if (reloadNews.tellp() > 0) {
+      std::fprintf(stderr, "\r%78s\r%s", "", reloadNews.str().c_str());
+      reloadNews.str({});
+    }
     if (!control.runCycle()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
       continue;

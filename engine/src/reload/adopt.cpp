@@ -76,8 +76,9 @@ void haltOrphans(Behavior& b, const std::unordered_set<const Behavior*>& taken, 
 std::vector<std::int32_t> planAdoption(const Program& old, const Program& fresh,
                                        const std::vector<std::string>& restartKinds) {
   std::unordered_map<std::string_view, std::int32_t> byPath;
-  for (const NodeInfo* n : old.nodes())
-    byPath.emplace(n->path, static_cast<std::int32_t>(byPath.size()));
+  for (std::size_t k = 0; k < old.nodes().size();
+       ++k)  // the index is the node's pre-order position
+    byPath.emplace(old.nodes()[k]->path, static_cast<std::int32_t>(k));
   std::vector<std::int32_t> plan(fresh.nodes().size(), -1);
   for (std::size_t j = 0; j < plan.size(); ++j) {
     const NodeInfo& n = *fresh.nodes()[j];

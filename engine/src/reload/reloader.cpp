@@ -82,7 +82,15 @@ void Reloader::run() {
         job->params.push_back(std::make_shared<ParamTable>(t->params()));
       }
       lock.unlock();
-      result = rebuild(std::move(job));
+      try {
+        result = rebuild(std::move(job));
+      } catch (const std::exception& e) {
+        // A node factory or a loader threw: the edit is rejected like any invalid one, the match
+        // keeps running its programs (an exception leaving this thread would end the process).
+        result = std::make_unique<ReloadResult>();
+        result->message =
+            std::string("rebuild failed: ") + e.what() + "; kept the running programs";
+      }
       if (result->ok) {
         std::lock_guard w(watchMutex_);  // includes may have changed
         for (const auto& ru : result->roles)
@@ -127,11 +135,12 @@ bool Reloader::poll(std::ostream& log) {
 
 bool Reloader::check(std::ostream& log) {
   waitIdle();
-  if (ready_) apply(log, nullptr);
+  const bool pending = ready_ && apply(log, nullptr);  // a build poll() started
   request(false);
   waitIdle();
   last_ = std::chrono::steady_clock::now();
-  return ready_ && apply(log, nullptr);
+  const bool now = ready_ && apply(log, nullptr);
+  return pending || now;
 }
 
 bool Reloader::reloadAll(std::string& message) {
