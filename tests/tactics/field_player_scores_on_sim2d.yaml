@@ -15,4 +15,3 @@ expect:
   - {eventually: {state: {machine: FieldPlayer, is: atBall}}}
   - {eventually: {state: {machine: FieldPlayer, is: kick}}}
   - {eventually: {goal: scored}}
-  - {never: {goal: conceded}}

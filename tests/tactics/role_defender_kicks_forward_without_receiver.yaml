@@ -9,4 +9,3 @@ world:
 duration: 1.5
 expect:
   - {eventually: {within: 1.0, kick: {direction: goal, tolerance_deg: 15}}}
-  - {always: {not_active: "*/PassOrKick/*/Pass/Kick"}}

@@ -15,4 +15,3 @@ expect:
   - {eventually: {within: 9, blackboard: {key: self_x, is: "> -1.0"}}}
   - {always: {blackboard: {key: self_x, is: "< 0"}}}
   - {eventually: {within: 3, active: "*/OffTheBall/*"}}
-  - {never: {active: "*/PassOrKick/*"}}

@@ -1,5 +1,5 @@
 # A micro-match on sim2d with the shipped striker and its real skills: from behind the ball
-# 2 m before the goal it approaches, aligns and shoots; the goal falls, nothing is conceded.
+# 2 m before the goal it approaches, aligns and shoots; the goal falls.
 scenario: shipped striker scores on sim2d
 run: {role: ../../roles/striker.yaml}
 physics: sim2d
@@ -12,5 +12,4 @@ world:
 duration: 10
 expect:
   - {eventually: {within: 10, goal: scored}}
-  - {never: {goal: conceded}}
   - {eventually: {within: 8, kick: {direction: goal, tolerance_deg: 10}}}

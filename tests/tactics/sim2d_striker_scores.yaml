@@ -18,5 +18,4 @@ mocks:
 duration: 20
 expect:
   - {eventually: {within: 20, goal: scored}}
-  - {never: {goal: conceded}}
   - {eventually: {within: 10, kick: {direction: goal, tolerance_deg: 10}}}

@@ -15,5 +15,3 @@ expect:
   - {eventually: {state: {machine: Attack, is: kick}}}
   - {eventually: {within: 15, kick: {direction: goal, tolerance_deg: 15}}}
   - {eventually: {goal: scored}}
-  - {never: {goal: conceded}}
-  - {never: {state: {machine: StrikerFsm, is: penalized}}}

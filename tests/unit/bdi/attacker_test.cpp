@@ -1,6 +1,8 @@
-// The example of the reference: trees/attacker_strategy.xml must reproduce the paper's run
+// The example of the reference, with the paper's skill names (tests/tactics/trees/
+// paper_attacker.xml), must reproduce the paper's run
 // Patrol -> ApproachBall -> WingAttack/DribbleAlongTouchline -> TurnToMiddle -> Kick -> Patrol.
-// The real skills come from the plugins later; stand-ins with the same names are scripted here.
+// Stand-ins with the paper's names are scripted here; the shipped trees/attacker_strategy.xml
+// binds real skills and is checked by tests/tactics/wing_attack_sequence.yaml.
 #include <catch2/catch.hpp>
 
 #include "bdi/arbitrator.hpp"
@@ -58,11 +60,11 @@ void playTheRun(Fixture& f) {
 
 }  // namespace
 
-TEST_CASE("attacker example: the shipped strategy reproduces the paper's sequence of intentions",
+TEST_CASE("attacker example: the paper's strategy reproduces the paper's sequence of intentions",
           "[bdi][example]") {
   Fixture f;
   addStandIns(f);
-  REQUIRE(f.load(readFile(LIBERO_SOURCE_DIR "/trees/attacker_strategy.xml")));
+  REQUIRE(f.load(readFile(LIBERO_SOURCE_DIR "/tests/tactics/trees/paper_attacker.xml")));
   INFO(f.diag.str());
   RecordingTrace trace;
   f.ctx.trace = &trace;

@@ -65,7 +65,7 @@ TEST_CASE("a state machine or state that does not exist is an error", "[scenario
 
 TEST_CASE("an arbitrator option that does not exist is an error", "[scenario][errors]") {
   auto e = firstError(
-      "scenario: t\nrun: {behavior: ../../trees/attacker_strategy.xml}\nmocks:\n"
+      "scenario: t\nrun: {behavior: trees/paper_attacker.xml}\nmocks:\n"
       "  - {skill: HasBall, result: [FAILURE]}\n  - {skill: BallSeen, result: [FAILURE]}\n"
       "  - {skill: GoodPassingPosition, result: [FAILURE]}\n  - {skill: DribbleAlongTouchline}\n"
       "  - {skill: TurnToMiddle}\n  - {skill: Kick}\n  - {skill: ApproachBall}\n  - {skill: "
