@@ -188,3 +188,34 @@ TEST_CASE("reloader: a new key declared by an edit is appended to the team's sch
   CHECK(t.team->schema().find("fresh_key") != kNoSlot);
   t.tick(0.1);  // the blackboards grow at the next tick
 }
+
+namespace {
+// A node whose factory throws, as a broken plugin's might: the rebuild runs on the worker.
+class Throws final : public SyncSkill {
+ public:
+  explicit Throws(const NodeConfig& c) : SyncSkill(c) { throw std::runtime_error("boom"); }
+
+ protected:
+  Status evaluate(TickContext&) override { return Status::Success; }
+};
+}  // namespace
+
+TEST_CASE("reloader: a rebuild that throws is rejected and the worker keeps serving edits",
+          "[reload]") {
+  Team t(2);
+  NodeManifest m{"Throws", NodeCategory::Action, "throws when made", {}, {}, "test", 0, 0};
+  REQUIRE(t.f.registry.addSkill<Throws>(m));
+  Reloader reloader({t.team.get()});
+  auto before = t.team->program("striker");
+  t.files.write("shared.xml", R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><Act name="A"/><Throws/></Sequence></BehaviorTree></root>)");
+  std::ostringstream log;
+  CHECK_FALSE(reloader.check(log));
+  CHECK(t.team->program("striker") == before);
+  CHECK_THAT(log.str(), Catch::Contains("rebuild failed: boom"));
+  t.files.write("shared.xml", R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><Act name="A"/></Sequence></BehaviorTree></root>)");
+  std::ostringstream ok;
+  CHECK(reloader.check(ok));
+  CHECK(t.team->program("striker") != before);
+}
