@@ -1,9 +1,8 @@
 // WalkToKickoff: walk to the own kick-off pose during Ready. The poses are those of sim2d's
 // defaults, so the simulator's "all positioned" rule ends Ready early: goalkeeper (1) in the
 // goal, the others spread in the own half; with the own kick-off, number 2 takes the centre.
-#include <libero_skills/walk_control.hpp>
-
 #include "motion_skills.hpp"
+#include "pose_walker.hpp"
 
 #include <array>
 
@@ -28,33 +27,16 @@ Pose2 kickoffPose(const WorldModel& w) {
 
 class WalkToKickoff final : public Skill {
  public:
-  explicit WalkToKickoff(NodeConfig& c)
-      : Skill(c),
-        maxSpeed_(c.param<double>("walk.max_speed")),
-        maxTurn_(c.param<double>("walk.max_turn")),
-        posTol_(c.param<double>("walk.position_tolerance")),
-        angleTol_(c.param<double>("walk.angle_tolerance")) {}
+  explicit WalkToKickoff(NodeConfig& c) : Skill(c), walker_(c) {}
 
  private:
   Status onStart(TickContext& ctx) override { return onRunning(ctx); }
   Status onRunning(TickContext& ctx) override {
     const WorldModel& w = requireWorld(ctx, info());
-    const Pose2 target = kickoffPose(w);
-    const double dist = (target.position() - w.self.position()).norm();
-    if (dist <= posTol_.get(ctx) &&
-        std::abs(wrapAngle(target.theta - w.self.theta)) <= angleTol_.get(ctx)) {
-      ctx.command().stop();
-      return Status::Success;
-    }
-    WalkLimits lim;
-    lim.maxSpeed = maxSpeed_.get(ctx);
-    lim.maxTurn = maxTurn_.get(ctx);
-    const Twist t = walkToPose(w.self, target, lim);
-    ctx.command().setVelocity(t.vx, t.vy, t.omega);
-    return Status::Running;
+    return walker_.step(ctx, w, kickoffPose(w));
   }
   void onHalted(TickContext& ctx) override { stopIfUncommanded(ctx); }
-  Param<double> maxSpeed_, maxTurn_, posTol_, angleTol_;
+  PoseWalker walker_;
 };
 
 }  // namespace
@@ -66,8 +48,7 @@ void registerWalkToKickoff(Registry& r) {
   m.description =
       "Walks to the own number's kick-off pose (goalkeeper in goal, others spread in the own half; "
       "number 2 at the centre with the own kick-off); SUCCESS there";
-  m.params = {walkMaxSpeedParam(), walkMaxTurnParam(), positionToleranceParam(),
-              angleToleranceParam()};
+  m.params = PoseWalker::params();
   r.addSkill<WalkToKickoff>(m);
 }
 
