@@ -53,3 +53,13 @@ add_test(NAME cli_params_explain_role_error_text COMMAND ${LIBERO_PARAMS_CLI} --
 set_tests_properties(cli_params_explain_role_error_text PROPERTIES
   ENVIRONMENT "LIBERO_PLUGIN_PATH=${LIBERO_PLUGIN_DIR}"
   PASS_REGULAR_EXPRESSION "unknown flag 'isDesprate' \\(did you mean 'isDesperate'\\?\\).*unknown parameter 'defender\\.line' \\(did you mean 'defender\\.line_x'\\?\\)")
+# A Lua skill on the plugin path is a skill like a plugin's: listed, and usable in a tree.
+add_test(NAME cli_lua_skill_on_plugin_path COMMAND $<TARGET_FILE:libero> plugins)
+set_tests_properties(cli_lua_skill_on_plugin_path PROPERTIES
+  ENVIRONMENT "LIBERO_PLUGIN_PATH=${LIBERO_PLUGIN_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/plugins/lua"
+  PASS_REGULAR_EXPRESSION "TurnInPlace  \\(Action[^\n]*\n[^\n]*Turns on the spot")
+add_test(NAME cli_lua_skill_in_a_tree
+         COMMAND $<TARGET_FILE:libero> tick ${CMAKE_CURRENT_SOURCE_DIR}/plugins/lua/turn_tree.xml --ticks 7)
+set_tests_properties(cli_lua_skill_in_a_tree PROPERTIES
+  ENVIRONMENT "LIBERO_PLUGIN_PATH=${LIBERO_PLUGIN_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/plugins/lua"
+  PASS_REGULAR_EXPRESSION "tick 5 [^\n]*RUNNING  TurnTest/TurnInPlace\ntick 6 [^\n]*SUCCESS")

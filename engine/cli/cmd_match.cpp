@@ -2,8 +2,8 @@
 // progress line, statistics at the end, and optionally a video and a snapshot.
 #include <libero/control.hpp>
 #include <libero/match.hpp>
-#include <libero/reloader.hpp>
 #include <libero/plugin_loader.hpp>
+#include <libero/reloader.hpp>
 
 #include "cli/field_renderer.hpp"
 #include "cli/match_stats.hpp"
@@ -44,13 +44,13 @@ std::vector<RobotLabel> labels(std::vector<TeamRuntime*>& teams) {
   return out;
 }
 
-bool loadTeamFile(const std::string& path, int side, Session& session, int robots, std::unique_ptr<TeamRuntime>& out,
-                  std::uint64_t seed, Diagnostics& diag) {
+bool loadTeamFile(const std::string& path, int side, Session& session, int robots,
+                  std::unique_ptr<TeamRuntime>& out, std::uint64_t seed, Diagnostics& diag) {
   TeamDef def;
   if (!loadTeam(path, def, diag)) return false;
   if (static_cast<int>(def.robots.size()) < robots) {
-    diag.error({path, 0, 0}, "the team lists " + std::to_string(def.robots.size()) + " robots, the match needs " +
-                                 std::to_string(robots));
+    diag.error({path, 0, 0}, "the team lists " + std::to_string(def.robots.size()) +
+                                 " robots, the match needs " + std::to_string(robots));
     return false;
   }
   def.robots.resize(static_cast<std::size_t>(robots));
@@ -89,9 +89,11 @@ int runMatch(const MatchOptions& o) {
     if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
     // Every second cycle: 15 frames per second of match time is smooth enough and halves the
     // cost of encoding.
-    video.open(o.video, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 0.5 / platform->period(), renderer.frameSize());
+    video.open(o.video, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 0.5 / platform->period(),
+               renderer.frameSize());
     if (!video.isOpened()) {
-      std::cerr << "libero match: cannot write video " << o.video << " (no mp4 encoder in this OpenCV?)\n";
+      std::cerr << "libero match: cannot write video " << o.video
+                << " (no mp4 encoder in this OpenCV?)\n";
       return 1;
     }
   }
@@ -107,6 +109,8 @@ int runMatch(const MatchOptions& o) {
   // commands arrive on the control socket (docs/team.md, `libero ctl`). Both are polled
   // between cycles, never during a tick.
   Reloader reloader(teams);
+  if (o.watch)
+    for (const auto& f : session.luaSkills) reloader.watchLuaSkill(f, diag);  // on the plugin path
   MatchControl control(match);
   control.reload = [&](std::string& m) { return reloader.reloadAll(m); };
   ControlServer server;
@@ -119,7 +123,8 @@ int runMatch(const MatchOptions& o) {
   }
   std::ostringstream reloadNews;  // what a reload reports, printed above the progress line
   while (!match.finished()) {
-    if (!o.control.empty()) server.poll([&](const std::string& line) { return control.execute(line); });
+    if (!o.control.empty())
+      server.poll([&](const std::string& line) { return control.execute(line); });
     if (o.watch) reloader.poll(reloadNews);
     if (reloadNews.tellp() > 0) {
       std::fprintf(stderr, "\r%78s\r%s", "", reloadNews.str().c_str());
@@ -136,7 +141,9 @@ int runMatch(const MatchOptions& o) {
     if (view.gameState == GameState::Playing)
       for (TeamRuntime* t : teams)
         for (auto& r : t->robots())
-          if (r.agent->root()) stats.roleTime(t->side(), t->def().roles.at(r.role).name, highLevelState(*r.agent->root()), dt);
+          if (r.agent->root())
+            stats.roleTime(t->side(), t->def().roles.at(r.role).name,
+                           highLevelState(*r.agent->root()), dt);
     if (pictures && (cycles % 2 == 0 || match.finished())) {
       const cv::Mat& frame = renderer.frame(view, labels(teams), n0, n1);
       if (video.isOpened()) video.write(frame);
@@ -149,14 +156,17 @@ int runMatch(const MatchOptions& o) {
     }
     if (!o.quiet && now - lastPrint > std::chrono::milliseconds(250)) {
       lastPrint = now;
-      std::fprintf(stderr, "\r  t=%6.1fs  half %d  %s %d : %d %s   speed x%.0f   ", view.time, view.half, n0.c_str(),
-                   view.score[0], view.score[1], n1.c_str(), wall > 0 ? view.time / wall : 0.0);
+      std::fprintf(stderr, "\r  t=%6.1fs  half %d  %s %d : %d %s   speed x%.0f   ", view.time,
+                   view.half, n0.c_str(), view.score[0], view.score[1], n1.c_str(),
+                   wall > 0 ? view.time / wall : 0.0);
     }
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.quiet) std::fprintf(stderr, "\r%78s\r", "");
-  std::printf("%s %d : %d %s   (seed %llu, %.0f s simulated in %.2f s wall, %ld cycles)\n\n", n0.c_str(), view.score[0],
-              view.score[1], n1.c_str(), static_cast<unsigned long long>(o.seed), view.time, wall, cycles);
+  std::printf("%s %d : %d %s   (seed %llu, %.0f s simulated in %.2f s wall, %ld cycles)\n\n",
+              n0.c_str(), view.score[0], view.score[1], n1.c_str(),
+              static_cast<unsigned long long>(o.seed), view.time, wall, cycles);
   std::printf("%s", stats.report(n0, n1).c_str());
   if (video.isOpened()) {
     video.release();
@@ -172,20 +182,30 @@ int runMatch(const MatchOptions& o) {
 }
 
 const CommandRegistration reg{
-    {"match", "Play a match on the sim2d simulator (default: the shipped team against the baseline)",
+    {"match",
+     "Play a match on the sim2d simulator (default: the shipped team against the baseline)",
      [](CLI::App& sub) {
        auto o = std::make_shared<MatchOptions>();
-       sub.add_option("--home", o->home, "team file of the team attacking +x")->capture_default_str();
+       sub.add_option("--home", o->home, "team file of the team attacking +x")
+           ->capture_default_str();
        sub.add_option("--away", o->away, "team file of the other team")->capture_default_str();
-       sub.add_option("--seed", o->seed, "random seed: the same seed gives the same match")->capture_default_str();
-       sub.add_option("--half", o->halfDuration, "seconds of playing time per half")->capture_default_str();
-       sub.add_option("--robots", o->robots, "robots per team (1-7)")->check(CLI::Range(1, 7))->capture_default_str();
-       sub.add_option("--speed", o->speed, "simulated seconds per wall second; 0 = as fast as possible")->capture_default_str();
+       sub.add_option("--seed", o->seed, "random seed: the same seed gives the same match")
+           ->capture_default_str();
+       sub.add_option("--half", o->halfDuration, "seconds of playing time per half")
+           ->capture_default_str();
+       sub.add_option("--robots", o->robots, "robots per team (1-7)")
+           ->check(CLI::Range(1, 7))
+           ->capture_default_str();
+       sub.add_option("--speed", o->speed,
+                      "simulated seconds per wall second; 0 = as fast as possible")
+           ->capture_default_str();
        sub.add_option("--sim-config", o->simConfig, "sim2d settings (YAML; docs/sim2d.md)");
        sub.add_option("--video", o->video, "write a video of the match (e.g. out/match.mp4)");
-       sub.add_option("--snapshot", o->snapshot, "write the final frame with heat maps (e.g. out/match.png)");
+       sub.add_option("--snapshot", o->snapshot,
+                      "write the final frame with heat maps (e.g. out/match.png)");
        sub.add_flag("--quiet", o->quiet, "no progress line");
-       sub.add_option("--control", o->control, "listen for `libero ctl` commands on this socket (docs/team.md)");
+       sub.add_option("--control", o->control,
+                      "listen for `libero ctl` commands on this socket (docs/team.md)");
        sub.add_flag("!--no-watch", o->watch, "do not reload edited trees, role and tactics files");
        return [o] { return runMatch(*o); };
      }}};

@@ -1,7 +1,13 @@
 #include "cli/session.hpp"
 
 #include <libero/world_keys.hpp>
+
+#include "script/lua_skill.hpp"
+
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
+#include <set>
 
 namespace libero::cli {
 
@@ -11,11 +17,29 @@ Session::Session() {
   declareWorldKeys(schema);
   plugins.addDefaultFolders();
   plugins.loadAll(registry, pluginErrors);
+  loadLuaSkills();
   // Commands may make several sessions; the same refusals are worth reading once.
   static bool reported = false;
   if (!pluginErrors.empty() && !reported) {
     reported = true;
     for (const auto& d : pluginErrors.items()) std::cerr << d.str() << "\n";
+  }
+}
+
+// In file-name order within a folder; a file name taken from an earlier folder shadows later
+// ones, as for plugins.
+void Session::loadLuaSkills() {
+  std::set<std::string> seen;
+  for (const auto& folder : plugins.folders()) {
+    std::error_code ec;
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(folder, ec))
+      if (e.path().extension() == ".lua") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files)
+      if (seen.insert(f.filename().string()).second &&
+          loadLuaSkill(f.string(), registry, pluginErrors))
+        luaSkills.push_back(f.string());
   }
 }
 

@@ -16,16 +16,21 @@ class Session {
  public:
   // Registers the built-in nodes and loads every plugin of the default search (LIBERO_PLUGIN_PATH,
   // the build tree's and the installed plugin folder). A plugin that is refused is reported on
-  // stderr (once per process) and in pluginErrors; the others still load.
+  // stderr (once per process) and in pluginErrors; the others still load. Every `*.lua` file of
+  // those folders is loaded as a Lua skill, so a skill written in Lua needs no compiler.
   Session();
   // Reads the files (with includes) and builds `main`; null with diagnostics on error.
   std::shared_ptr<const Program> build(const std::vector<std::string>& files,
                                        const std::string& main, Diagnostics& diag);
   Registry registry;
   PluginLoader plugins;
+  std::vector<std::string> luaSkills;  // the Lua skill files loaded from the plugin folders
   Diagnostics pluginErrors;
   BlackboardSchema schema;
   ParamTable params;
+
+ private:
+  void loadLuaSkills();
 };
 
 }  // namespace libero::cli
