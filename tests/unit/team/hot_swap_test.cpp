@@ -18,13 +18,7 @@ struct OneRobot {
   OneRobot() {
     addMoveSkills(f.registry);
     moveLog().events.clear();
-    auto def = makeTeam(
-        dir,
-        {{"striker",
-          R"(<root main_tree_to_execute="S"><BehaviorTree ID="S"><GoToBall name="chase"/></BehaviorTree></root>)"},
-         {"keeper",
-          R"(<root main_tree_to_execute="K"><BehaviorTree ID="K"><Act name="keep"/></BehaviorTree></root>)"}},
-        {"striker"}, "fixed");
+    auto def = chaserAndKeeperTeam(dir);
     team = std::make_unique<TeamRuntime>(0, def, f.registry);
     Diagnostics diag;
     REQUIRE(team->build(diag));

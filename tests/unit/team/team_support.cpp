@@ -96,4 +96,14 @@ TeamDef makeTeam(const TempDir& dir, const std::map<std::string, std::string>& r
   return t;
 }
 
+TeamDef chaserAndKeeperTeam(const TempDir& dir) {
+  return makeTeam(
+      dir,
+      {{"striker",
+        R"(<root main_tree_to_execute="S"><BehaviorTree ID="S"><GoToBall name="chase"/></BehaviorTree></root>)"},
+       {"keeper",
+        R"(<root main_tree_to_execute="K"><BehaviorTree ID="K"><Act name="keep"/></BehaviorTree></root>)"}},
+      {"striker"}, "fixed");
+}
+
 }  // namespace libero::test

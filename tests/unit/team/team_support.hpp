@@ -93,5 +93,8 @@ struct TempDir {
 TeamDef makeTeam(const TempDir& dir, const std::map<std::string, std::string>& roles,
                  const std::vector<std::string>& robotRoles, const std::string& rule,
                  std::map<std::string, std::string> options = {});
+// One robot playing "striker" (GoToBall "chase") of a team that also has a "keeper" role (Act
+// "keep"): the set-up of the hot-swap and control tests.
+TeamDef chaserAndKeeperTeam(const TempDir& dir);
 
 }  // namespace libero::test
