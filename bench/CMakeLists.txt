@@ -15,3 +15,6 @@ endif()
 if(TARGET bench_positioning AND TARGET libero_positioning_skills)
   target_link_libraries(bench_positioning PRIVATE libero_positioning_skills)
 endif()
+if(TARGET bench_tree)
+  target_link_libraries(bench_tree PRIVATE pugixml::pugixml)  # the reader's baseline
+endif()

@@ -11,6 +11,8 @@
 
 #include "support/heap_count.hpp"
 
+#include <pugixml.hpp>
+
 #include <malloc.h>
 #include <cstdlib>
 #include <string>
@@ -58,6 +60,10 @@ const Registry& registry() {
   return r;
 }
 
+// Where the generated tree claims to come from: a path as long as a robot's real ones, so that
+// the cost of carrying file names in source locations shows.
+const std::string kPath = "/home/nao/libero/trees/generated/bench_tree.xml";
+
 std::string treeXml(int n) {
   std::string xml =
       "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n<BehaviorTree ID=\"Main\">\n";
@@ -83,7 +89,7 @@ std::string treeXml(int n) {
 struct Bench {
   explicit Bench(int n) : xml(treeXml(n)) {
     Diagnostics diag;
-    Document doc = readXml(xml, "bench.xml", diag);
+    Document doc = readXml(xml, kPath, diag);
     program = buildProgram(registry(), schema, params, {doc}, "", diag);
     if (!program) {
       std::fprintf(stderr, "%s\n", diag.str().c_str());
@@ -157,23 +163,46 @@ void BM_FlatLeaves(benchmark::State& state) {
 }
 BENCHMARK(BM_FlatLeaves)->Arg(1000)->Arg(10000);
 
+// Baseline of the reader: pugixml parsing the same text into its own DOM, nothing else (in
+// place, in a copy of the text, as the reader does).
+void BM_PugixmlParse(benchmark::State& state) {
+  const std::string xml = treeXml(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    std::string buffer = xml;
+    pugi::xml_document doc;
+    benchmark::DoNotOptimize(doc.load_buffer_inplace(buffer.data(), buffer.size()));
+  }
+}
+BENCHMARK(BM_PugixmlParse)->Arg(10000)->Unit(benchmark::kMillisecond);
+
 void BM_ReadXml(benchmark::State& state) {
   const std::string xml = treeXml(static_cast<int>(state.range(0)));
   for (auto _ : state) {
     Diagnostics diag;
-    benchmark::DoNotOptimize(readXml(xml, "bench.xml", diag));
+    benchmark::DoNotOptimize(readXml(xml, kPath, diag));
   }
+  Diagnostics diag;
+  HeapDelta heap;
+  Document doc = readXml(xml, kPath, diag);
+  state.counters["allocs_per_node"] =
+      static_cast<double>(heap.allocs()) / static_cast<double>(state.range(0));
 }
 BENCHMARK(BM_ReadXml)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 void BM_BuildProgram(benchmark::State& state) {
   const std::string xml = treeXml(static_cast<int>(state.range(0)));
   Diagnostics diag;
-  const std::vector<Document> docs{readXml(xml, "bench.xml", diag)};
+  const std::vector<Document> docs{readXml(xml, kPath, diag)};
   for (auto _ : state) {
-    BlackboardSchema schema;
-    ParamTable params;
-    benchmark::DoNotOptimize(buildProgram(registry(), schema, params, docs, "", diag));
+    auto schema = std::make_unique<BlackboardSchema>();
+    auto params = std::make_unique<ParamTable>();
+    auto program = buildProgram(registry(), *schema, *params, docs, "", diag);
+    benchmark::DoNotOptimize(program.get());
+    state.PauseTiming();  // the figure is the time until the program is ready, not its teardown
+    program.reset();
+    schema.reset();
+    params.reset();
+    state.ResumeTiming();
   }
   // What a program and its schema keep on the heap, measured once outside the timing.
   BlackboardSchema schema;
@@ -182,6 +211,8 @@ void BM_BuildProgram(benchmark::State& state) {
   auto program = buildProgram(registry(), schema, params, docs, "", diag);
   state.counters["program_bytes_per_node"] =
       static_cast<double>(heap.live()) / static_cast<double>(state.range(0));
+  state.counters["allocs_per_node"] =
+      static_cast<double>(heap.allocs()) / static_cast<double>(state.range(0));
 }
 BENCHMARK(BM_BuildProgram)->Arg(10000)->Unit(benchmark::kMillisecond);
 
@@ -197,22 +228,64 @@ void BM_Instantiate(benchmark::State& state) {
 }
 BENCHMARK(BM_Instantiate)->Arg(10000)->Unit(benchmark::kMillisecond);
 
-// The whole load: read, build, instantiate.
-void BM_LoadBuildInstantiate(benchmark::State& state) {
+// The figure: the whole load of a file's text, read and build, until the program is
+// ready to instantiate (its teardown is not timed).
+void BM_LoadBuild(benchmark::State& state) {
   const std::string xml = treeXml(static_cast<int>(state.range(0)));
   for (auto _ : state) {
     Diagnostics diag;
-    BlackboardSchema schema;
-    ParamTable params;
-    std::vector<Document> docs;
-    docs.push_back(readXml(xml, "bench.xml", diag));
-    auto program = buildProgram(registry(), schema, params, docs, "", diag);
-    auto root = program->instantiate();
-    benchmark::DoNotOptimize(root.get());
+    auto schema = std::make_unique<BlackboardSchema>();
+    auto params = std::make_unique<ParamTable>();
+    auto docs = std::make_unique<std::vector<Document>>();
+    docs->push_back(readXml(xml, kPath, diag));
+    auto program = buildProgram(registry(), *schema, *params, *docs, "", diag);
+    benchmark::DoNotOptimize(program.get());
+    state.PauseTiming();
+    program.reset();
+    docs.reset();
+    schema.reset();
+    params.reset();
+    state.ResumeTiming();
   }
 }
-BENCHMARK(BM_LoadBuildInstantiate)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoadBuild)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// The same load in a process that has just returned its free memory to the system (as the
+// first load of a fresh process does): every page the load touches is then a page fault, which
+// on this machine kind costs ~15 us. The other figures keep the heap warm (see main).
+void BM_LoadBuildColdHeap(benchmark::State& state) {
+  const std::string xml = treeXml(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    Diagnostics diag;
+    auto schema = std::make_unique<BlackboardSchema>();
+    auto params = std::make_unique<ParamTable>();
+    auto docs = std::make_unique<std::vector<Document>>();
+    docs->push_back(readXml(xml, kPath, diag));
+    auto program = buildProgram(registry(), *schema, *params, *docs, "", diag);
+    benchmark::DoNotOptimize(program.get());
+    state.PauseTiming();
+    program.reset();
+    docs.reset();
+    schema.reset();
+    params.reset();
+    malloc_trim(0);
+    state.ResumeTiming();
+  }
+}
+BENCHMARK(BM_LoadBuildColdHeap)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// Load figures are taken with a warm heap, as in a running match that reloads a file: memory a
+// previous load freed is reused instead of being returned to the system and faulted in again
+// (glibc's default trims the heap top and unmaps large blocks on every free). Without this the
+// figures measure the kernel's page faults and vary threefold with the benchmarks run before.
+int main(int argc, char** argv) {
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 1 << 25);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -2,26 +2,27 @@
 // to it, GCC 12 reports the malloc/free pairs as mismatched new/delete.
 #include "heap_count.hpp"
 
-#include <atomic>
 #include <cstdlib>
 #include <new>
 
 namespace {
 
-std::atomic<std::uint64_t> gAllocations{0};
-std::atomic<std::uint64_t> gBytes{0};
+// Per thread: what a test or benchmark measures runs on its own thread, and a shared atomic
+// counter made every allocation of a measured load 40 cycles dearer than in production.
+thread_local std::uint64_t tAllocations = 0;
+thread_local std::uint64_t tBytes = 0;
 
 void* allocate(std::size_t n) noexcept {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  gBytes.fetch_add(n, std::memory_order_relaxed);
+  ++tAllocations;
+  tBytes += n;
   return std::malloc(n ? n : 1);
 }
 
 }  // namespace
 
 namespace libero::test {
-std::uint64_t allocationCount() { return gAllocations.load(std::memory_order_relaxed); }
-std::uint64_t allocatedBytes() { return gBytes.load(std::memory_order_relaxed); }
+std::uint64_t allocationCount() { return tAllocations; }
+std::uint64_t allocatedBytes() { return tBytes; }
 }  // namespace libero::test
 
 // Every malloc-based form of new and delete is replaced, so that each allocation is freed by its

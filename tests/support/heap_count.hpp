@@ -9,8 +9,9 @@
 
 namespace libero::test {
 
-std::uint64_t allocationCount();  // operator new calls since the program started
-std::uint64_t allocatedBytes();   // bytes asked of operator new since the program started
+// Counted per thread: the calling thread's operator new calls and bytes since it started.
+std::uint64_t allocationCount();
+std::uint64_t allocatedBytes();
 
 // Allocations and bytes since construction: `HeapCount heap; ...; heap.allocations()`.
 struct HeapCount {

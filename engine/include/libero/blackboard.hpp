@@ -3,7 +3,7 @@
 
 #include <cstdint>
 #include <string>
-#include <unordered_map>
+#include <string_view>
 #include <vector>
 
 namespace libero {
@@ -30,16 +30,26 @@ class BlackboardSchema {
  public:
   // The slot for key, created with the given type and scope if it does not exist yet.
   // Returns kNoSlot if the key exists with a different strong type (a type clash).
-  SlotId declare(const std::string& key, ValueType type, Scope scope);
-  SlotId find(const std::string& key) const;  // kNoSlot when absent
+  SlotId declare(std::string_view key, ValueType type, Scope scope);
+  SlotId find(std::string_view key) const;  // kNoSlot when absent
+  // Room for `more` slots beyond the current ones (a builder about to declare many).
+  void reserve(std::size_t more);
   const SlotInfo& info(SlotId id) const { return slots_[id]; }
   SlotInfo& info(SlotId id) { return slots_[id]; }
   std::size_t size() const { return slots_.size(); }
   std::vector<std::string> keys() const;
 
  private:
+  // Where key's slot is in index_, or the empty place where it would go.
+  std::size_t place(std::string_view key, std::uint64_t hash) const;
+  void rehash(std::size_t size);
+
   std::vector<SlotInfo> slots_;
-  std::unordered_map<std::string, SlotId> byKey_;
+  // key -> slot: open addressing with linear probing over a power-of-two table. An entry is
+  // the key hash's high 32 bits and slot + 1 (0: empty); keys are compared in slots_. A build
+  // declares a slot for every bound port: with std::unordered_map, the node chasing and the
+  // modulo of each lookup were a fifth of building a 10,000-node tree.
+  std::vector<std::uint64_t> index_;
 };
 
 // One robot's blackboard: a flat array of values indexed by SlotId, with a write counter per
@@ -51,7 +61,8 @@ class Blackboard {
 
   // Grows the value array after the schema gained slots (between ticks only).
   void sync();
-  // Resets every slot of the given scope to its initial value (a role swap resets Role and Subtree).
+  // Resets every slot of the given scope to its initial value (a role swap resets Role and
+  // Subtree).
   void resetScope(Scope scope);
 
   const BlackboardSchema& schema() const { return *schema_; }
@@ -60,14 +71,18 @@ class Blackboard {
   std::uint32_t writeCount(SlotId id) const { return writes_[id]; }
 
   template <class T>
-  const T* get(SlotId id) const { return std::get_if<T>(&values_[id]); }
+  const T* get(SlotId id) const {
+    return std::get_if<T>(&values_[id]);
+  }
 
   template <class T>
   void set(SlotId id, T&& v) {
     using D = std::decay_t<T>;
     Value& slot = values_[id];
-    if (D* existing = std::get_if<D>(&slot)) *existing = std::forward<T>(v);  // reuses capacity
-    else slot = D(std::forward<T>(v));
+    if (D* existing = std::get_if<D>(&slot))
+      *existing = std::forward<T>(v);  // reuses capacity
+    else
+      slot = D(std::forward<T>(v));
     ++writes_[id];
   }
   void setValue(SlotId id, const Value& v);

@@ -74,7 +74,7 @@ const NodeSpec* ArbitratorCompiler::compile(const NodeDef& def, const NodeDef& c
   checkAttributes(def, allowed, what);
 
   auto* spec = ctx_.makeSpec<ArbitratorSpec>(callSite, id, path);
-  if (isInline) ctx_.hooks(def, spec->hooks);
+  if (isInline) ctx_.hooks(def, *spec);
 
   const AttributeDef* policy = def.attribute("policy");
   if (!policy) {

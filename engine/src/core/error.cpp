@@ -1,11 +1,37 @@
 #include <libero/error.hpp>
 
 #include <algorithm>
+#include <mutex>
+#include <ostream>
+#include <unordered_set>
 
 namespace libero {
 
+const std::string FileName::empty_;
+
+std::ostream& operator<<(std::ostream& out, const FileName& f) { return out << f.str(); }
+
+namespace {
+struct NameHash {
+  using is_transparent = void;
+  std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+};
+}  // namespace
+
+FileName::FileName(std::string_view name) {
+  if (name.empty()) return;
+  // Readers run on the reload worker and on the loop thread at once. A node-based set keeps
+  // every interned string where it is as the table grows.
+  static std::mutex mutex;
+  static std::unordered_set<std::string, NameHash, std::equal_to<>> table;
+  std::lock_guard lock(mutex);
+  auto it = table.find(name);
+  if (it == table.end()) it = table.emplace(name).first;
+  name_ = &*it;
+}
+
 std::string SourceLocation::str() const {
-  std::string s = file.empty() ? std::string("<input>") : file;
+  std::string s = file.empty() ? std::string("<input>") : file.str();
   if (line > 0) {
     s += ":" + std::to_string(line);
     if (column > 0) s += ":" + std::to_string(column);
@@ -34,7 +60,8 @@ std::string Diagnostics::str() const {
 }
 
 LoadError::LoadError(Diagnostics d)
-    : std::runtime_error(d.empty() ? std::string("load failed") : d.str()), diagnostics_(std::move(d)) {}
+    : std::runtime_error(d.empty() ? std::string("load failed") : d.str()),
+      diagnostics_(std::move(d)) {}
 
 namespace {
 std::size_t editDistance(const std::string& a, const std::string& b) {

@@ -44,7 +44,7 @@ class BuildContext {
 
   // Compiles any node element: a registered kind (compact or explicit form) or a `<SubTree>`
   // reference. Returns null after adding diagnostics.
-  virtual const NodeSpec* compileNode(const NodeDef& def, const std::string& path) = 0;
+  virtual const NodeSpec* compileNode(const NodeDef& def, std::string path) = 0;
   // The path of the i-th child element among `siblings`, unique among them.
   virtual std::string childPath(const std::string& parentPath, const std::vector<NodeDef>& siblings,
                                 std::size_t i) const = 0;
@@ -57,12 +57,11 @@ class BuildContext {
   // A spec owned by the program being built; fills NodeInfo (id, name, path, location,
   // fingerprint, index) from the element.
   template <class S>
-  S* makeSpec(const NodeDef& def, const std::string& id, const std::string& path) {
-    auto owned = std::make_unique<S>();
-    S* raw = owned.get();
-    fillInfo(*raw, def, id, path);
-    adopt(std::move(owned));
-    return raw;
+  S* makeSpec(const NodeDef& def, const std::string& id, std::string path) {
+    S* spec = new (specMemory(sizeof(S), alignof(S))) S();
+    adopt(spec);  // the program destroys it from here on
+    fillInfo(*spec, def, id, std::move(path));
+    return spec;
   }
 
   // Runs `f` once the whole program is compiled (deferred scripts too), before the build
@@ -74,16 +73,18 @@ class BuildContext {
 
   // Blackboard: the slot of `key` in the current scope, created if needed, with type checks
   // reported at `where`. kNoSlot after a diagnostic.
-  virtual SlotId key(const std::string& key, ValueType type, const SourceLocation& where) = 0;
+  virtual SlotId key(std::string key, ValueType type, const SourceLocation& where) = 0;
   // Declares a key private to the current scope (option arguments, state_time, ...).
   virtual SlotId localKey(const std::string& key, ValueType type, const SourceLocation& where) = 0;
-  virtual void pushScope(const std::string& prefix, std::map<std::string, Remap> remaps, bool autoremap) = 0;
+  virtual void pushScope(const std::string& prefix, std::map<std::string, Remap> remaps,
+                         bool autoremap) = 0;
   virtual void popScope() = 0;
 
   // Binds every port of `manifest` from the element's attributes (literals, {key}, defaults)
   // and reports unknown attributes, missing required ports, bad literals and type clashes.
-  virtual std::vector<PortBinding> bindPorts(const NodeManifest& manifest, const NodeDef& def,
-                                             const std::vector<std::string>& extraAttributes = {}) = 0;
+  virtual std::vector<PortBinding> bindPorts(
+      const NodeManifest& manifest, const NodeDef& def,
+      const std::vector<std::string>& extraAttributes = {}) = 0;
 
   // Parses a script now (syntax errors are reported at once), declares what it writes, and
   // compiles it when the whole program is known; *target is set then. Unknown names are
@@ -91,11 +92,15 @@ class BuildContext {
   virtual void expression(const std::string& text, const SourceLocation& where, ExpressionUse use,
                           const Expression** target) = 0;
   // The pre/post-condition attributes of an element (_skipIf, _while, _onHalted, ...).
-  virtual void hooks(const NodeDef& def, NodeHooks& hooks) = 0;
+  virtual void hooks(const NodeDef& def, NodeSpec& spec) = 0;
 
  protected:
-  virtual void fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id, const std::string& path) = 0;
-  virtual void adopt(std::unique_ptr<NodeSpec> spec) = 0;
+  virtual void fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id,
+                        std::string path) = 0;
+  // Memory for a spec in the program's arena, and the program taking ownership of the spec
+  // constructed there.
+  virtual void* specMemory(std::size_t size, std::size_t align) = 0;
+  virtual void adopt(NodeSpec* spec) = 0;
 };
 
 // Registers a compiler for a top-level definition tag. The engine's formalisms register
@@ -106,8 +111,8 @@ std::vector<std::string> definitionTags();
 
 // Compiles a node kind that needs the build context itself (Script, Condition, Precondition:
 // nodes whose attributes are scripts), where the registry's manifest-and-factory is not enough.
-using NodeCompiler =
-    std::function<const NodeSpec*(const NodeDef& def, const std::string& id, const std::string& path, BuildContext& ctx)>;
+using NodeCompiler = std::function<const NodeSpec*(const NodeDef& def, const std::string& id,
+                                                   const std::string& path, BuildContext& ctx)>;
 void registerNodeCompiler(const std::string& id, NodeCompiler compiler);
 const NodeCompiler* findNodeCompiler(const std::string& id);
 std::vector<std::string> nodeCompilerIds();

@@ -3,10 +3,13 @@
 #include "load/builder_impl.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <optional>
 #include <set>
 
 namespace libero {
+
+using namespace std::string_view_literals;  // tag == "SubTree"sv compares sizes first, no strlen
 
 namespace {
 
@@ -30,6 +33,15 @@ std::optional<std::string> referencedKey(const std::string& value, const std::st
   return std::nullopt;
 }
 
+// How many attributes of an element and its descendants name a blackboard entry: about the
+// number of slots a build may add, reserved up front (a 10,000-node tree adds 18,000).
+std::size_t countReferences(const NodeDef& def) {
+  std::size_t n = 0;
+  for (const auto& a : def.attributes) n += !a.value.empty() && a.value.front() == '{';
+  for (const auto& c : def.children) n += countReferences(c);
+  return n;
+}
+
 // The size a by-slot table grows to so that it holds `slot`: at least doubled, since a build
 // adds slots one at a time (growing by one each time was 2% of building a 10,000-node tree).
 std::size_t grownSize(SlotId slot, std::size_t schemaSize) {
@@ -47,7 +59,8 @@ bool isHookAttribute(std::string_view name) {
 }
 
 bool isReservedAttribute(std::string_view name) {
-  return name == "name" || name == "ID" || name == "_autoremap" || isHookAttribute(name);
+  if (name.empty() || (name[0] != 'n' && name[0] != 'I' && name[0] != '_')) return false;
+  return name == "name"sv || name == "ID"sv || name == "_autoremap"sv || isHookAttribute(name);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -65,11 +78,11 @@ Builder::Builder(const Registry& registry, BlackboardSchema& schema, ParamTable&
 }
 
 void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id,
-                       const std::string& path) {
+                       std::string path) {
   spec.info.id = id;
   const AttributeDef* name = def.attribute("name");
   spec.info.name = name ? name->value : id;
-  spec.info.path = path;
+  spec.info.path = std::move(path);
   spec.info.where = def.where;
   std::uint64_t h = fnv(1469598103934665603ull, def.tag);
   // Attributes in name order, so that reordering them does not change the fingerprint. Most
@@ -96,7 +109,11 @@ void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id
   spec.info.fingerprint = h;
 }
 
-void Builder::adopt(std::unique_ptr<NodeSpec> spec) { data_->specs.push_back(std::move(spec)); }
+void* Builder::specMemory(std::size_t size, std::size_t align) {
+  return data_->arena.allocate(size, align);
+}
+
+void Builder::adopt(NodeSpec* spec) { data_->specs.push_back(spec); }
 
 const NodeDef* Builder::definition(const std::string& id) const {
   auto it = definitions_.find(id);
@@ -108,8 +125,8 @@ const NodeDef* Builder::definition(const std::string& id) const {
 static std::string_view instanceName(const NodeDef& d) {
   if (const AttributeDef* n = d.attribute("name")) return n->value;
   const std::string_view tag = d.tag;
-  if (tag == "SubTree" || tag == "Action" || tag == "Condition" || tag == "Control" ||
-      tag == "Decorator") {
+  if (tag == "SubTree"sv || tag == "Action"sv || tag == "Condition"sv || tag == "Control"sv ||
+      tag == "Decorator"sv) {
     if (const AttributeDef* id = d.attribute("ID")) return id->value;
   }
   return tag;
@@ -121,7 +138,12 @@ static std::string joinPath(const std::string& parentPath, std::string_view name
   path.reserve(parentPath.size() + 1 + name.size() + 4);
   if (!parentPath.empty()) path.append(parentPath).push_back('/');
   path.append(name);
-  if (ordinal > 0) path.append("#").append(std::to_string(ordinal));
+  if (ordinal > 0) {
+    char digits[16];
+    const auto end = std::to_chars(digits, digits + sizeof digits, ordinal).ptr;
+    path.push_back('#');
+    path.append(digits, end);
+  }
   return path;
 }
 
@@ -138,24 +160,30 @@ std::string Builder::childPath(const std::string& parentPath, const std::vector<
   return joinPath(parentPath, name, same > 1 ? before + 1 : 0);
 }
 
-// All children's paths at once: each sibling's name is computed once, not once per child
-// (childPath(i) for every i is quadratic in the instance-name lookups).
+// All children's paths at once, in one pass over the siblings: each is compared with the
+// distinct names seen so far (childPath(i) for every i is quadratic in the siblings).
 std::vector<std::string> Builder::childPaths(const std::string& parentPath,
                                              const std::vector<NodeDef>& siblings) const {
   const std::size_t n = siblings.size();
-  std::vector<std::string_view> names(n);
-  for (std::size_t j = 0; j < n; ++j) names[j] = instanceName(siblings[j]);
   std::vector<std::string> paths;
+  if (n == 0) return paths;
+  struct Name {
+    std::string_view text;
+    int count = 0;  // siblings with this name
+  };
+  std::vector<Name> names;
+  std::vector<std::pair<std::size_t, int>> of(n);  // sibling -> its name, its ordinal
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string_view name = instanceName(siblings[i]);
+    std::size_t k = 0;
+    while (k < names.size() && names[k].text != name) ++k;
+    if (k == names.size()) names.push_back({name, 0});
+    of[i] = {k, ++names[k].count};
+  }
   paths.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    int same = 0, before = 0;
-    for (std::size_t j = 0; j < n; ++j) {
-      if (names[j] == names[i]) {
-        ++same;
-        if (j < i) ++before;
-      }
-    }
-    paths.push_back(joinPath(parentPath, names[i], same > 1 ? before + 1 : 0));
+    const Name& name = names[of[i].first];
+    paths.push_back(joinPath(parentPath, name.text, name.count > 1 ? of[i].second : 0));
   }
   return paths;
 }
@@ -163,6 +191,12 @@ std::vector<std::string> Builder::childPaths(const std::string& parentPath,
 // ---- documents ------------------------------------------------------------------------------
 
 void Builder::addDocuments(const std::vector<Document>& docs) {
+  std::size_t references = 0;
+  for (const auto& doc : docs)
+    for (const auto& def : doc.definitions) references += countReferences(def);
+  schema_.reserve(references);
+  firstUse_.reserve(schema_.size() + references);
+  referenced_.reserve(schema_.size() + references);
   for (const auto& doc : docs) {
     data_->files.push_back(doc.path);
     for (const auto& def : doc.definitions) {
@@ -203,8 +237,19 @@ std::vector<std::string> Builder::definitionIds() const {
 
 // ---- nodes ----------------------------------------------------------------------------------
 
-const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path) {
-  if (def.tag == "SubTree") {
+// A tree names a few kinds thousands of times: each is looked up in the node compilers and the
+// registry (both ordered maps) once per build.
+const Builder::KindLookup& Builder::lookUp(const std::string& id) {
+  auto [it, inserted] = kinds_.try_emplace(id);
+  if (inserted) {
+    it->second.compiler = findNodeCompiler(id);
+    if (!it->second.compiler) it->second.kind = registry_.find(id);
+  }
+  return it->second;
+}
+
+const NodeSpec* Builder::compileNode(const NodeDef& def, std::string path) {
+  if (def.tag == "SubTree"sv) {
     const AttributeDef* id = def.attribute("ID");
     if (!id) {
       diag_.error(def.where, "<SubTree> needs an ID attribute naming the tree to run");
@@ -214,12 +259,12 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
       diag_.error(def.children.front().where, "<SubTree> takes no children");
     const NodeSpec* spec = compileReference(id->value, def, path);
     // Its own pre/post-conditions run in the caller's scope (BT.CPP §5).
-    if (spec) hooks(def, const_cast<NodeSpec*>(spec)->hooks);
+    if (spec) hooks(def, *const_cast<NodeSpec*>(spec));
     return spec;
   }
   std::string id = def.tag;
-  const bool explicitForm = def.tag == "Action" || def.tag == "Condition" || def.tag == "Control" ||
-                            def.tag == "Decorator";
+  const bool explicitForm = def.tag == "Action"sv || def.tag == "Condition"sv ||
+                            def.tag == "Control"sv || def.tag == "Decorator"sv;
   if (explicitForm) {
     const AttributeDef* a = def.attribute("ID");
     // <Condition if="..."/>: the script condition, not the explicit form of a registered node.
@@ -235,8 +280,9 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
                               "> is already a node ID; an ID attribute is only allowed on "
                               "<Action>, <Condition>, <Control>, <Decorator> and <SubTree>");
   }
-  if (const NodeCompiler* nc = findNodeCompiler(id)) return (*nc)(def, id, path, *this);
-  const NodeKind* kind = registry_.find(id);
+  const KindLookup& found = lookUp(id);
+  if (found.compiler) return (*found.compiler)(def, id, path, *this);
+  const NodeKind* kind = found.kind;
   if (!kind) {
     if (definition(id)) {
       diag_.error(def.where, "'" + id + "' is a definition, not a node",
@@ -261,7 +307,7 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
     diag_.error(def.where, std::string(toString(m.category)) + " '" + id + "' takes " + expected +
                                ", found " + std::to_string(n));
   }
-  auto* spec = makeSpec<KindSpec>(def, id, path);
+  auto* spec = makeSpec<KindSpec>(def, id, std::move(path));
   spec->kind = kind;
   spec->ports = bindPorts(m, def, {});
   if (kind->check) kind->check(def, spec->ports, diag_);
@@ -273,11 +319,12 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, const std::string& path
                       describeDeclaration(params_.spec(params_.find(p.name))),
                   "declarations of one parameter must agree in type, default, range and unit");
   }
-  hooks(def, spec->hooks);
-  const std::vector<std::string> paths = childPaths(path, def.children);
+  hooks(def, *spec);
+  std::vector<std::string> paths = childPaths(spec->info.path, def.children);
   spec->children.reserve(def.children.size());
   for (std::size_t i = 0; i < def.children.size(); ++i) {
-    if (const NodeSpec* c = compileNode(def.children[i], paths[i])) spec->children.push_back(c);
+    if (const NodeSpec* c = compileNode(def.children[i], std::move(paths[i])))
+      spec->children.push_back(c);
   }
   return spec;
 }
@@ -450,8 +497,8 @@ SlotId Builder::literalSlot(const std::string& local, const Remap& remap, ValueT
   return id;
 }
 
-SlotId Builder::key(const std::string& k, ValueType type, const SourceLocation& where) {
-  const SlotId slot = resolve(scopes_.size() - 1, k, type, where, true);
+SlotId Builder::key(std::string k, ValueType type, const SourceLocation& where) {
+  const SlotId slot = resolve(scopes_.size() - 1, std::move(k), type, where, true);
   markReferenced(slot);
   return slot;
 }

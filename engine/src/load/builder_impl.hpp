@@ -6,13 +6,15 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace libero {
 
 class Builder final : public BuildContext {
  public:
-  Builder(const Registry& registry, BlackboardSchema& schema, ParamTable& params, Diagnostics& diag);
+  Builder(const Registry& registry, BlackboardSchema& schema, ParamTable& params,
+          Diagnostics& diag);
 
   void addDocuments(const std::vector<Document>& docs);
   // Compiles `main` (or the only/main definition); returns the finished program, or null.
@@ -22,28 +24,35 @@ class Builder final : public BuildContext {
   const Registry& registry() const override { return registry_; }
   BlackboardSchema& schema() override { return schema_; }
   ParamTable& params() override { return params_; }
-  const NodeSpec* compileNode(const NodeDef& def, const std::string& path) override;
+  const NodeSpec* compileNode(const NodeDef& def, std::string path) override;
   std::string childPath(const std::string& parentPath, const std::vector<NodeDef>& siblings,
                         std::size_t i) const override;
   // childPath for every sibling at once (linear in the instance-name lookups).
-  std::vector<std::string> childPaths(const std::string& parentPath, const std::vector<NodeDef>& siblings) const;
-  const NodeSpec* compileReference(const std::string& id, const NodeDef& callSite, const std::string& path) override;
+  std::vector<std::string> childPaths(const std::string& parentPath,
+                                      const std::vector<NodeDef>& siblings) const;
+  const NodeSpec* compileReference(const std::string& id, const NodeDef& callSite,
+                                   const std::string& path) override;
   const NodeDef* definition(const std::string& id) const override;
-  SlotId key(const std::string& key, ValueType type, const SourceLocation& where) override;
+  SlotId key(std::string key, ValueType type, const SourceLocation& where) override;
   SlotId localKey(const std::string& key, ValueType type, const SourceLocation& where) override;
-  void pushScope(const std::string& prefix, std::map<std::string, Remap> remaps, bool autoremap) override;
+  void pushScope(const std::string& prefix, std::map<std::string, Remap> remaps,
+                 bool autoremap) override;
   void popScope() override;
   std::vector<PortBinding> bindPorts(const NodeManifest& manifest, const NodeDef& def,
                                      const std::vector<std::string>& extraAttributes) override;
   void expression(const std::string& text, const SourceLocation& where, ExpressionUse use,
                   const Expression** target) override;
-  void hooks(const NodeDef& def, NodeHooks& hooks) override;
+  void hooks(const NodeDef& def, NodeSpec& spec) override;
   void whenBuilt(std::function<void()> f) override { whenBuilt_.push_back(std::move(f)); }
-  bool isReferenced(SlotId slot) const override { return slot < referenced_.size() && referenced_[slot]; }
+  bool isReferenced(SlotId slot) const override {
+    return slot < referenced_.size() && referenced_[slot];
+  }
 
  protected:
-  void fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id, const std::string& path) override;
-  void adopt(std::unique_ptr<NodeSpec> spec) override;
+  void fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id,
+                std::string path) override;
+  void* specMemory(std::size_t size, std::size_t align) override;
+  void adopt(NodeSpec* spec) override;
 
  private:
   struct ScopeFrame {
@@ -64,10 +73,20 @@ class Builder final : public BuildContext {
     std::vector<ScopeFrame> scopes;  // the scope chain where it was written
   };
 
-  SlotId resolve(std::size_t level, std::string key, ValueType type, const SourceLocation& where, bool create);
-  SlotId literalSlot(const std::string& local, const Remap& remap, ValueType type, const SourceLocation& where);
-  SlotId declareChecked(const std::string& qualified, ValueType type, Scope scope, const SourceLocation& where);
-  void applyModel(const std::string& id, const NodeDef& callSite, std::map<std::string, Remap>& remaps, bool autoremap);
+  struct KindLookup {
+    const NodeCompiler* compiler = nullptr;
+    const NodeKind* kind = nullptr;
+  };
+  const KindLookup& lookUp(const std::string& id);
+
+  SlotId resolve(std::size_t level, std::string key, ValueType type, const SourceLocation& where,
+                 bool create);
+  SlotId literalSlot(const std::string& local, const Remap& remap, ValueType type,
+                     const SourceLocation& where);
+  SlotId declareChecked(const std::string& qualified, ValueType type, Scope scope,
+                        const SourceLocation& where);
+  void applyModel(const std::string& id, const NodeDef& callSite,
+                  std::map<std::string, Remap>& remaps, bool autoremap);
   void compilePending();
   std::vector<std::string> definitionIds() const;
 
@@ -78,6 +97,7 @@ class Builder final : public BuildContext {
   std::unique_ptr<ProgramData> data_;
   std::map<std::string, const NodeDef*> definitions_;
   std::map<std::string, const NodeDef*> models_;
+  std::unordered_map<std::string, KindLookup> kinds_;  // by node ID: see lookUp
   std::vector<ScopeFrame> scopes_;
   std::vector<std::string> stack_;  // definitions being compiled, for cycle detection
   std::vector<std::optional<SourceLocation>> firstUse_;  // by SlotId: where the build first used it

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <new>
 #include <set>
+#include <type_traits>
 
 namespace libero {
 
@@ -28,27 +30,46 @@ std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const 
                                             const std::vector<std::string>& extraAttributes) {
   std::vector<PortBinding> out;
   out.reserve(manifest.ports.size());
+  // One pass over the attributes finds each port's attribute and every unknown one. Most kinds
+  // have a few ports: their attributes are noted on the stack.
+  constexpr std::size_t kInline = 16;
+  const std::size_t nPorts = manifest.ports.size();
+  const AttributeDef* inlineFor[kInline] = {};
+  std::vector<const AttributeDef*> heapFor;
+  const AttributeDef** attributeFor = inlineFor;
+  if (nPorts > kInline) {
+    heapFor.assign(nPorts, nullptr);
+    attributeFor = heapFor.data();
+  }
   for (const auto& a : def.attributes) {
     if (isReservedAttribute(a.name) || !isPortName(a.name)) continue;
-    if (manifest.port(a.name)) continue;
-    if (std::find(extraAttributes.begin(), extraAttributes.end(), a.name) != extraAttributes.end()) continue;
+    std::size_t k = 0;
+    while (k < nPorts && manifest.ports[k].name != a.name) ++k;
+    if (k < nPorts) {
+      if (!attributeFor[k]) attributeFor[k] = &a;
+      continue;
+    }
+    if (std::find(extraAttributes.begin(), extraAttributes.end(), a.name) != extraAttributes.end())
+      continue;
     std::vector<std::string> names;
     for (const auto& p : manifest.ports) names.push_back(p.name);
     std::string hint = didYouMean(a.name, names);
     if (hint.empty())
-      hint = names.empty() ? manifest.id + " has no ports" : "ports of " + manifest.id + ": " + [&] {
-        std::string s;
-        for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-        return s;
-      }();
+      hint =
+          names.empty() ? manifest.id + " has no ports" : "ports of " + manifest.id + ": " + [&] {
+            std::string s;
+            for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+            return s;
+          }();
     diag_.error(a.where, "'" + manifest.id + "' has no port named '" + a.name + "'", hint);
   }
-  for (const auto& port : manifest.ports) {
+  for (std::size_t k = 0; k < nPorts; ++k) {
+    const PortSpec& port = manifest.ports[k];
     PortBinding b;
     b.name = port.name;
     b.direction = port.direction;
     b.type = port.type;
-    const AttributeDef* attr = def.attribute(port.name);
+    const AttributeDef* attr = attributeFor[k];
     // References, not copies: this runs for every port of every node.
     const std::string* textPtr = nullptr;
     const SourceLocation* wherePtr = &def.where;
@@ -58,8 +79,9 @@ std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const 
     } else if (port.defaultValue) {
       textPtr = &*port.defaultValue;
     } else {
-      diag_.error(def.where, "'" + manifest.id + "' is missing the required port '" + port.name + "' (" +
-                                 std::string(toString(port.type)) + ")",
+      diag_.error(def.where,
+                  "'" + manifest.id + "' is missing the required port '" + port.name + "' (" +
+                      std::string(toString(port.type)) + ")",
                   port.description.empty() ? std::string() : port.description);
       out.push_back(std::move(b));
       continue;
@@ -70,20 +92,24 @@ std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const 
       if (k->empty()) {
         diag_.error(where, "empty blackboard reference in port '" + port.name + "'");
       } else {
-        b.slot = key(*k, port.type, where);
+        b.slot = key(std::move(*k), port.type, where);
       }
     } else if (port.direction != PortDirection::Input) {
       // Suggest the key the author probably meant: the literal itself when it looks like a key.
-      const bool looksLikeKey = !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) {
-        return std::isalnum(c) || c == '_' || c == '@' || c == '/';
-      });
-      diag_.error(where, "output port '" + port.name + "' of '" + manifest.id + "' needs a blackboard reference",
-                  "write " + port.name + "=\"{" + (looksLikeKey ? text : port.name) + "}\"");
+      const bool looksLikeKey =
+          !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) {
+            return std::isalnum(c) || c == '_' || c == '@' || c == '/';
+          });
+      diag_.error(
+          where,
+          "output port '" + port.name + "' of '" + manifest.id + "' needs a blackboard reference",
+          "write " + port.name + "=\"{" + (looksLikeKey ? text : port.name) + "}\"");
     } else if (auto v = parseLiteral(port.type, text)) {
       b.literal = std::move(*v);
     } else {
-      diag_.error(where, "'" + text + "' is not a valid " + std::string(toString(port.type)) + " for port '" +
-                             port.name + "' of '" + manifest.id + "'",
+      diag_.error(where,
+                  "'" + text + "' is not a valid " + std::string(toString(port.type)) +
+                      " for port '" + port.name + "' of '" + manifest.id + "'",
                   port.type == ValueType::Vec2    ? "write x;y"
                   : port.type == ValueType::Pose2 ? "write x;y;theta"
                                                   : std::string());
@@ -108,7 +134,14 @@ void Builder::expression(const std::string& text, const SourceLocation& where, E
   pending_.push_back({text, where, use, target, std::move(*names), scopes_});
 }
 
-void Builder::hooks(const NodeDef& def, NodeHooks& h) {
+void Builder::hooks(const NodeDef& def, NodeSpec& spec) {
+  // Hook attributes start with '_': most elements have none, and get no NodeHooks at all.
+  if (std::none_of(def.attributes.begin(), def.attributes.end(),
+                   [](const AttributeDef& a) { return !a.name.empty() && a.name[0] == '_'; }))
+    return;
+  if (!spec.hooks) spec.hooks = new (specMemory(sizeof(NodeHooks), alignof(NodeHooks))) NodeHooks();
+  static_assert(std::is_trivially_destructible_v<NodeHooks>, "the arena runs no destructor for it");
+  NodeHooks& h = *spec.hooks;
   struct Hook {
     const char* name;
     const Expression** target;
@@ -122,10 +155,6 @@ void Builder::hooks(const NodeDef& def, NodeHooks& h) {
                       {"_onFailure", &h.onFailure, ExpressionUse::Script},
                       {"_onHalted", &h.onHalted, ExpressionUse::Script},
                       {"_post", &h.post, ExpressionUse::Script}};
-  // Hook attributes start with '_': most elements have none, and skip the eight lookups.
-  if (std::none_of(def.attributes.begin(), def.attributes.end(),
-                   [](const AttributeDef& a) { return !a.name.empty() && a.name[0] == '_'; }))
-    return;
   for (const Hook& hook : all) {
     if (const AttributeDef* a = def.attribute(hook.name)) {
       if (a->value.empty()) {
@@ -160,7 +189,8 @@ void Builder::compilePending() {
       if (slot == kNoSlot) {
         auto candidates = schema_.keys();
         for (const auto& n : params_.names()) candidates.push_back(n);
-        diag_.error(p.where, "unknown name '" + name + "' in '" + p.text + "'", didYouMean(name, candidates));
+        diag_.error(p.where, "unknown name '" + name + "' in '" + p.text + "'",
+                    didYouMean(name, candidates));
         ok = false;
         return;
       }
@@ -171,7 +201,8 @@ void Builder::compilePending() {
     };
     for (const auto& n : p.names.reads) resolveName(n, false);
     for (const auto& n : p.names.writes)
-      if (std::none_of(resolved.begin(), resolved.end(), [&](const ResolvedName& r) { return r.name == n; }))
+      if (std::none_of(resolved.begin(), resolved.end(),
+                       [&](const ResolvedName& r) { return r.name == n; }))
         resolveName(n, true);
     scopes_ = std::move(saved);
     if (!ok) continue;
@@ -180,7 +211,8 @@ void Builder::compilePending() {
   pending_.clear();
 }
 
-std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs, const std::string& mainName) {
+std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
+                                              const std::string& mainName) {
   addDocuments(docs);
   std::string main = mainName;
   // Where the main behaviour was named, for the error when it does not exist.
@@ -198,8 +230,9 @@ std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
       main = definitions_.begin()->first;
     } else if (!docs.empty()) {
       diag_.error({docs.front().path, 1, 1},
-                  definitions_.empty() ? "no behaviour is defined"
-                                       : "several definitions and no main_tree_to_execute: say which one runs");
+                  definitions_.empty()
+                      ? "no behaviour is defined"
+                      : "several definitions and no main_tree_to_execute: say which one runs");
       return nullptr;
     }
   }
@@ -228,9 +261,10 @@ std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
   return std::make_shared<const Program>(std::move(data_));
 }
 
-std::shared_ptr<const Program> buildProgram(const Registry& registry, BlackboardSchema& schema, ParamTable& params,
-                                            const std::vector<Document>& documents, const std::string& main,
-                                            Diagnostics& diag) {
+std::shared_ptr<const Program> buildProgram(const Registry& registry, BlackboardSchema& schema,
+                                            ParamTable& params,
+                                            const std::vector<Document>& documents,
+                                            const std::string& main, Diagnostics& diag) {
   Diagnostics local;
   Builder builder(registry, schema, params, local);
   auto program = builder.build(documents, main);

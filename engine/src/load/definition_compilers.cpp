@@ -25,7 +25,9 @@ std::map<std::string, NodeCompiler>& nodeCompilers() {
 }
 }  // namespace
 
-void registerNodeCompiler(const std::string& id, NodeCompiler compiler) { nodeCompilers()[id] = std::move(compiler); }
+void registerNodeCompiler(const std::string& id, NodeCompiler compiler) {
+  nodeCompilers()[id] = std::move(compiler);
+}
 
 const NodeCompiler* findNodeCompiler(const std::string& id) {
   auto it = nodeCompilers().find(id);

@@ -43,8 +43,10 @@ std::vector<Document> readDocuments(const std::vector<std::string>& paths, Diagn
     std::string key = ec ? item.path : canonical.string();
     if (!seen.insert(key).second) continue;
     if (!fs::exists(item.path)) {
-      if (item.from.line > 0) diag.error(item.from, "included file '" + item.path + "' does not exist");
-      else diag.error({item.path, 0, 0}, "file does not exist");
+      if (item.from.line > 0)
+        diag.error(item.from, "included file '" + item.path + "' does not exist");
+      else
+        diag.error({item.path, 0, 0}, "file does not exist");
       continue;
     }
     Document doc = readDocumentFile(item.path, diag);

@@ -5,11 +5,14 @@
 
 namespace libero {
 
-ProgramData::~ProgramData() = default;
+ProgramData::~ProgramData() {
+  // Parents before children would be as good: a spec does not own the specs it points to.
+  for (auto it = specs.rbegin(); it != specs.rend(); ++it) (*it)->~NodeSpec();
+}
 
 std::unique_ptr<Behavior> Instantiator::make(const NodeSpec& spec) const {
   auto b = spec.create(*this);
-  if (spec.hooks.any()) b->setHooks(&spec.hooks);
+  if (spec.hooks && spec.hooks->any()) b->setHooks(spec.hooks);
   return b;
 }
 
@@ -28,7 +31,9 @@ std::unique_ptr<Behavior> KindSpec::create(const Instantiator& in) const {
 Program::Program(std::unique_ptr<ProgramData> data) : data_(std::move(data)) {}
 Program::~Program() = default;
 
-std::unique_ptr<Behavior> Program::instantiate() const { return Instantiator(*data_->params).make(*data_->root); }
+std::unique_ptr<Behavior> Program::instantiate() const {
+  return Instantiator(*data_->params).make(*data_->root);
+}
 
 std::unique_ptr<Behavior> Program::instantiate(const std::string& id) const {
   auto it = data_->definitions.find(id);

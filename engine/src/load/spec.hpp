@@ -8,9 +8,9 @@
 #include <libero/program.hpp>
 #include <libero/registry.hpp>
 
-#include <deque>
 #include <map>
 #include <memory>
+#include <memory_resource>
 #include <string>
 #include <vector>
 
@@ -33,7 +33,7 @@ class Instantiator {
 
 struct NodeSpec {
   NodeInfo info;
-  NodeHooks hooks;
+  NodeHooks* hooks = nullptr;  // in the program's arena; null for the many nodes without any
   std::vector<const NodeSpec*> children;
   virtual ~NodeSpec() = default;
   virtual std::unique_ptr<Behavior> create(const Instantiator& in) const = 0;
@@ -54,7 +54,10 @@ struct ProgramData {
   std::vector<std::string> files;
   const ParamTable* params = nullptr;
   std::unique_ptr<ScriptCompiler> scripts;  // owns every compiled expression
-  std::deque<std::unique_ptr<NodeSpec>> specs;
+  // Every spec, constructed in one arena: a build makes one per node, and as many separate heap
+  // blocks were a tenth of building a 10,000-node tree (and scattered the specs in memory).
+  std::pmr::monotonic_buffer_resource arena;
+  std::vector<NodeSpec*> specs;  // constructed in arena; destroyed by ~ProgramData
   ~ProgramData();
 };
 

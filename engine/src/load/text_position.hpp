@@ -2,6 +2,7 @@
 #include <libero/error.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -17,23 +18,25 @@ namespace libero {
 // of the line for every element and attribute.
 class TextPosition {
  public:
-  TextPosition(const std::string& text, std::string file) : text_(&text), file_(std::move(file)) {}
+  TextPosition(const std::string& text, FileName file) : text_(&text), file_(file) {}
 
   SourceLocation at(std::ptrdiff_t offset) const {
     if (offset < 0) return {file_, 0, 0};
     const std::size_t target = std::min(static_cast<std::size_t>(offset), text_->size());
     if (target < cursor_.offset) seekLineOf(target);
+    // Whole lines are skipped with memchr; only the target's own line is counted character by
+    // character (this runs for every element and attribute of a file).
     const char* text = text_->data();
-    for (; cursor_.offset < target; ++cursor_.offset) {
-      const auto c = static_cast<unsigned char>(text[cursor_.offset]);
-      if (c == '\n') {
-        ++cursor_.line;
-        cursor_.column = 1;
-      } else if ((c & 0xC0) != 0x80) {
-        ++cursor_.column;  // columns count characters as editors do: UTF-8 continuation bytes do
-                           // not start one
-      }
+    const char* p = text + cursor_.offset;
+    const char* end = text + target;
+    while (const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(end - p))) {
+      p = static_cast<const char*>(nl) + 1;
+      ++cursor_.line;
+      cursor_.column = 1;
     }
+    for (; p < end; ++p)  // columns count characters as editors do: UTF-8 continuation bytes
+      cursor_.column += (static_cast<unsigned char>(*p) & 0xC0) != 0x80;  // do not start one
+    cursor_.offset = target;
     return {file_, cursor_.line, cursor_.column};
   }
   // A 1-based line and a 0-based byte column (as yaml-cpp marks count) -> line and character
@@ -44,7 +47,7 @@ class TextPosition {
     if (static_cast<std::size_t>(line) > starts.size()) return {file_, line, byteColumn + 1};
     return at(static_cast<std::ptrdiff_t>(starts[static_cast<std::size_t>(line) - 1]) + byteColumn);
   }
-  const std::string& file() const { return file_; }
+  const FileName& file() const { return file_; }
 
  private:
   struct Cursor {
@@ -68,7 +71,7 @@ class TextPosition {
   }
 
   const std::string* text_;  // outlives this object: the reader's input
-  std::string file_;
+  FileName file_;            // interned once: every location of the file shares it
   // Caches of a const query: where the last answer was, and the line starts.
   mutable Cursor cursor_;
   mutable std::vector<std::size_t> starts_;

@@ -90,34 +90,40 @@ struct PreconditionSpec : NodeSpec {
 };
 
 // Reports attributes other than the allowed ones.
-void onlyAttributes(const NodeDef& def, const std::string& id, std::initializer_list<const char*> allowed,
-                    BuildContext& ctx) {
+void onlyAttributes(const NodeDef& def, const std::string& id,
+                    std::initializer_list<const char*> allowed, BuildContext& ctx) {
   for (const auto& a : def.attributes) {
-    if (isReservedAttribute(a.name) || a.name.empty() || !std::isalpha(static_cast<unsigned char>(a.name[0]))) continue;
+    if (isReservedAttribute(a.name) || a.name.empty() ||
+        !std::isalpha(static_cast<unsigned char>(a.name[0])))
+      continue;
     bool ok = false;
     std::vector<std::string> names;
     for (const char* n : allowed) {
       names.emplace_back(n);
       ok |= a.name == n;
     }
-    if (!ok) ctx.diag().error(a.where, "'" + id + "' has no attribute '" + a.name + "'", didYouMean(a.name, names));
+    if (!ok)
+      ctx.diag().error(a.where, "'" + id + "' has no attribute '" + a.name + "'",
+                       didYouMean(a.name, names));
   }
 }
 
-const NodeSpec* compileScript(const NodeDef& def, const std::string& id, const std::string& path, BuildContext& ctx,
-                              const char* attribute, bool condition) {
+const NodeSpec* compileScript(const NodeDef& def, const std::string& id, const std::string& path,
+                              BuildContext& ctx, const char* attribute, bool condition) {
   onlyAttributes(def, id, {attribute}, ctx);
-  if (!def.children.empty()) ctx.diag().error(def.children.front().where, "'" + id + "' takes no children");
+  if (!def.children.empty())
+    ctx.diag().error(def.children.front().where, "'" + id + "' takes no children");
   const AttributeDef* code = def.attribute(attribute);
   auto* spec = ctx.makeSpec<ScriptSpec>(def, id, path);
   spec->condition = condition;
   if (!code || (condition && code->value.empty())) {
     ctx.diag().error(def.where, "'" + id + "' needs " + attribute + "=\"...\"",
-                     condition ? "for example " + std::string(attribute) + "=\"ball_distance < 0.5\""
-                               : "for example code=\"kicks = kicks + 1\"");
+                     condition
+                         ? "for example " + std::string(attribute) + "=\"ball_distance < 0.5\""
+                         : "for example code=\"kicks = kicks + 1\"");
     return spec;
   }
-  ctx.hooks(def, spec->hooks);
+  ctx.hooks(def, *spec);
   if (code->value.empty()) {  // BT.CPP accepts an empty Script as a no-op
     spec->condition = false;
     static const struct Nothing final : Expression {
@@ -132,16 +138,18 @@ const NodeSpec* compileScript(const NodeDef& def, const std::string& id, const s
     spec->code = &nothing;
     return spec;
   }
-  ctx.expression(code->value, code->where, condition ? ExpressionUse::Condition : ExpressionUse::Script, &spec->code);
+  ctx.expression(code->value, code->where,
+                 condition ? ExpressionUse::Condition : ExpressionUse::Script, &spec->code);
   return spec;
 }
 
-const NodeSpec* compilePrecondition(const NodeDef& def, const std::string& id, const std::string& path,
-                                    BuildContext& ctx) {
+const NodeSpec* compilePrecondition(const NodeDef& def, const std::string& id,
+                                    const std::string& path, BuildContext& ctx) {
   onlyAttributes(def, id, {"if", "else"}, ctx);
   auto* spec = ctx.makeSpec<PreconditionSpec>(def, id, path);
   if (def.children.size() != 1) {
-    ctx.diag().error(def.where, "Decorator 'Precondition' takes exactly 1 child, found " + std::to_string(def.children.size()));
+    ctx.diag().error(def.where, "Decorator 'Precondition' takes exactly 1 child, found " +
+                                    std::to_string(def.children.size()));
     return nullptr;
   }
   const AttributeDef* cond = def.attribute("if");
@@ -151,29 +159,35 @@ const NodeSpec* compilePrecondition(const NodeDef& def, const std::string& id, c
     ctx.expression(cond->value, cond->where, ExpressionUse::Condition, &spec->cond);
   }
   if (const AttributeDef* e = def.attribute("else")) {
-    static const std::pair<const char*, Status> names[] = {
-        {"SUCCESS", Status::Success}, {"FAILURE", Status::Failure}, {"RUNNING", Status::Running}, {"SKIPPED", Status::Skipped}};
+    static const std::pair<const char*, Status> names[] = {{"SUCCESS", Status::Success},
+                                                           {"FAILURE", Status::Failure},
+                                                           {"RUNNING", Status::Running},
+                                                           {"SKIPPED", Status::Skipped}};
     bool ok = false;
     for (auto& [n, s] : names)
       if (e->value == n) spec->otherwise = s, ok = true;
-    if (!ok) ctx.diag().error(e->where, "else=\"" + e->value + "\" is not a status", "use SUCCESS, FAILURE, RUNNING or SKIPPED");
+    if (!ok)
+      ctx.diag().error(e->where, "else=\"" + e->value + "\" is not a status",
+                       "use SUCCESS, FAILURE, RUNNING or SKIPPED");
   }
-  ctx.hooks(def, spec->hooks);
-  if (const NodeSpec* c = ctx.compileNode(def.children.front(), ctx.childPath(path, def.children, 0)))
+  ctx.hooks(def, *spec);
+  if (const NodeSpec* c =
+          ctx.compileNode(def.children.front(), ctx.childPath(path, def.children, 0)))
     spec->children.push_back(c);
   return spec;
 }
 
 [[maybe_unused]] const bool registered = [] {
-  registerNodeCompiler("Script", [](const NodeDef& d, const std::string& id, const std::string& p, BuildContext& c) {
-    return compileScript(d, id, p, c, "code", false);
-  });
-  registerNodeCompiler("ScriptCondition", [](const NodeDef& d, const std::string& id, const std::string& p, BuildContext& c) {
-    return compileScript(d, id, p, c, "code", true);
-  });
-  registerNodeCompiler("Condition", [](const NodeDef& d, const std::string& id, const std::string& p, BuildContext& c) {
-    return compileScript(d, id, p, c, "if", true);
-  });
+  registerNodeCompiler(
+      "Script", [](const NodeDef& d, const std::string& id, const std::string& p, BuildContext& c) {
+        return compileScript(d, id, p, c, "code", false);
+      });
+  registerNodeCompiler("ScriptCondition",
+                       [](const NodeDef& d, const std::string& id, const std::string& p,
+                          BuildContext& c) { return compileScript(d, id, p, c, "code", true); });
+  registerNodeCompiler("Condition",
+                       [](const NodeDef& d, const std::string& id, const std::string& p,
+                          BuildContext& c) { return compileScript(d, id, p, c, "if", true); });
   registerNodeCompiler("Precondition", compilePrecondition);
   return true;
 }();

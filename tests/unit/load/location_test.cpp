@@ -65,6 +65,40 @@ TEST_CASE("XML locations count characters, not bytes, and skip a byte-order mark
   CHECK(loc(act.attribute("value")->where) == "2:40");
 }
 
+// The reader parses in place, so each name's offset in the text is its position: values that
+// pugixml rewrites (entities decoded, CRLF and tabs normalised) must not shift what follows.
+TEST_CASE("XML locations stay exact after entities and CRLF line ends in values",
+          "[load][location]") {
+  const std::string xml =
+      "<root main_tree_to_execute=\"M\">\r\n"             // 1
+      "<BehaviorTree ID=\"M\">\r\n"                       // 2
+      "  <Act a=\"x &amp;&lt; y\r\n z\" b=\"&#65;\"\r\n"  // 3, 4
+      "       c=\"1\"/>\r\n"                              // 5
+      "</BehaviorTree>\r\n</root>\r\n";
+  Diagnostics diag;
+  Document d = readXml(xml, "crlf.xml", diag);
+  REQUIRE(diag.str() == "");
+  const NodeDef& act = d.definitions.at(0).children.at(0);
+  CHECK(act.attribute("a")->value == "x &< y  z");
+  CHECK(act.attribute("b")->value == "A");
+  CHECK(loc(act.where) == "3:3");
+  CHECK(loc(act.attribute("a")->where) == "3:8");
+  CHECK(loc(act.attribute("b")->where) == "4:5");
+  CHECK(loc(act.attribute("c")->where) == "5:8");
+}
+
+// Every location of a file shares one interned name: copying a location copies a pointer.
+TEST_CASE("File names of locations are interned and compare with strings", "[load][location]") {
+  const SourceLocation a{std::string("/a/rather/long/path/to/trees/striker.xml"), 1, 2};
+  const SourceLocation b{"/a/rather/long/path/to/trees/striker.xml", 3, 4};
+  CHECK(&a.file.str() == &b.file.str());
+  CHECK(a.file == "/a/rather/long/path/to/trees/striker.xml");
+  CHECK_FALSE(a.file == "/a/rather/long/path/to/trees/keeper.xml");
+  CHECK(a.str() == "/a/rather/long/path/to/trees/striker.xml:1:2");
+  CHECK(SourceLocation{}.file.empty());
+  CHECK(SourceLocation{}.str() == "<input>");
+}
+
 TEST_CASE(
     "YAML locations: nodes at their tag, attributes at their key, the ID shorthand at its value",
     "[load][location]") {
