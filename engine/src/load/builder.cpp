@@ -13,24 +13,9 @@ using namespace std::string_view_literals;  // tag == "SubTree"sv compares sizes
 
 namespace {
 
-bool isPortName(std::string_view name) {
-  return !name.empty() && std::isalpha(static_cast<unsigned char>(name[0]));
-}
-
 std::uint64_t fnv(std::uint64_t h, std::string_view s) {
   for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
   return (h ^ 0xff) * 1099511628211ull;
-}
-
-// {key}, {=} or a literal.
-std::optional<std::string> referencedKey(const std::string& value, const std::string& portName) {
-  if (value.size() >= 2 && value.front() == '{' && value.back() == '}') {
-    std::string key = value.substr(1, value.size() - 2);
-    if (key == "=") return portName;
-    return key;
-  }
-  if (value == "=") return portName;
-  return std::nullopt;
 }
 
 // How many attributes of an element and its descendants name a blackboard entry: about the
@@ -40,12 +25,6 @@ std::size_t countReferences(const NodeDef& def) {
   for (const auto& a : def.attributes) n += !a.value.empty() && a.value.front() == '{';
   for (const auto& c : def.children) n += countReferences(c);
   return n;
-}
-
-// The size a by-slot table grows to so that it holds `slot`: at least doubled, since a build
-// adds slots one at a time (growing by one each time was 2% of building a 10,000-node tree).
-std::size_t grownSize(SlotId slot, std::size_t schemaSize) {
-  return std::max<std::size_t>({std::size_t{slot} + 1, schemaSize, 2 * std::size_t{slot}, 64});
 }
 
 }  // namespace
@@ -118,74 +97,6 @@ void Builder::adopt(NodeSpec* spec) { data_->specs.push_back(spec); }
 const NodeDef* Builder::definition(const std::string& id) const {
   auto it = definitions_.find(id);
   return it == definitions_.end() ? nullptr : it->second;
-}
-
-// The instance name of a child element as a view into the definition (no allocation: this runs
-// for every sibling of every node).
-static std::string_view instanceName(const NodeDef& d) {
-  if (const AttributeDef* n = d.attribute("name")) return n->value;
-  const std::string_view tag = d.tag;
-  if (tag == "SubTree"sv || tag == "Action"sv || tag == "Condition"sv || tag == "Control"sv ||
-      tag == "Decorator"sv) {
-    if (const AttributeDef* id = d.attribute("ID")) return id->value;
-  }
-  return tag;
-}
-
-// `name`, or `name#k` when k-1 earlier siblings share the name.
-static std::string joinPath(const std::string& parentPath, std::string_view name, int ordinal) {
-  std::string path;
-  path.reserve(parentPath.size() + 1 + name.size() + 4);
-  if (!parentPath.empty()) path.append(parentPath).push_back('/');
-  path.append(name);
-  if (ordinal > 0) {
-    char digits[16];
-    const auto end = std::to_chars(digits, digits + sizeof digits, ordinal).ptr;
-    path.push_back('#');
-    path.append(digits, end);
-  }
-  return path;
-}
-
-std::string Builder::childPath(const std::string& parentPath, const std::vector<NodeDef>& siblings,
-                               std::size_t i) const {
-  const std::string_view name = instanceName(siblings[i]);
-  int same = 0, before = 0;
-  for (std::size_t j = 0; j < siblings.size(); ++j) {
-    if (instanceName(siblings[j]) == name) {
-      ++same;
-      if (j < i) ++before;
-    }
-  }
-  return joinPath(parentPath, name, same > 1 ? before + 1 : 0);
-}
-
-// All children's paths at once, in one pass over the siblings: each is compared with the
-// distinct names seen so far (childPath(i) for every i is quadratic in the siblings).
-std::vector<std::string> Builder::childPaths(const std::string& parentPath,
-                                             const std::vector<NodeDef>& siblings) const {
-  const std::size_t n = siblings.size();
-  std::vector<std::string> paths;
-  if (n == 0) return paths;
-  struct Name {
-    std::string_view text;
-    int count = 0;  // siblings with this name
-  };
-  std::vector<Name> names;
-  std::vector<std::pair<std::size_t, int>> of(n);  // sibling -> its name, its ordinal
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::string_view name = instanceName(siblings[i]);
-    std::size_t k = 0;
-    while (k < names.size() && names[k].text != name) ++k;
-    if (k == names.size()) names.push_back({name, 0});
-    of[i] = {k, ++names[k].count};
-  }
-  paths.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Name& name = names[of[i].first];
-    paths.push_back(joinPath(parentPath, name.text, name.count > 1 ? of[i].second : 0));
-  }
-  return paths;
 }
 
 // ---- documents ------------------------------------------------------------------------------
@@ -397,123 +308,6 @@ void Builder::applyModel(const std::string& id, const NodeDef& callSite,
       r.literal = def->value, r.isLiteral = true;
     remaps[name] = r;
   }
-}
-
-// ---- blackboard scopes ------------------------------------------------------------------------
-
-void Builder::pushScope(const std::string& prefix, std::map<std::string, Remap> remaps,
-                        bool autoremap) {
-  scopes_.push_back({prefix, std::move(remaps), autoremap, {}});
-}
-
-void Builder::popScope() { scopes_.pop_back(); }
-
-SlotId Builder::declareChecked(const std::string& qualified, ValueType type, Scope scope,
-                               const SourceLocation& where) {
-  SlotId id = schema_.declare(qualified, type, scope);
-  if (id == kNoSlot) {
-    SlotId existing = schema_.find(qualified);
-    const bool known = existing < firstUse_.size() && firstUse_[existing];
-    diag_.error(where,
-                "blackboard entry '" + qualified + "' is used here as " +
-                    std::string(toString(type)) + " but it is a " +
-                    std::string(toString(schema_.info(existing).type)) + " entry",
-                known ? "first declared at " + firstUse_[existing]->str() : std::string());
-    return kNoSlot;
-  }
-  // Indexed by slot: a map node per bound key was a large part of the build.
-  if (id >= firstUse_.size()) firstUse_.resize(grownSize(id, schema_.size()));
-  if (!firstUse_[id]) firstUse_[id] = where;
-  return id;
-}
-
-SlotId Builder::resolve(std::size_t level, std::string key, ValueType type,
-                        const SourceLocation& where, bool create) {
-  if (!key.empty() && key[0] == '@') {
-    level = 0;
-    key = key.substr(1);
-  }
-  while (true) {
-    const ScopeFrame& f = scopes_[level];
-    if (level > 0 && f.locals.count(key)) {
-      const std::string local = f.prefix + "/" + key;
-      return create ? declareChecked(local, type, Scope::Subtree, where) : schema_.find(local);
-    }
-    if (level == 0) {
-      // declare keeps an existing key's scope: one hash lookup, not a find and a declare.
-      return create ? declareChecked(key, type, Scope::Role, where) : schema_.find(key);
-    }
-    std::string local = f.prefix + "/" + key;
-    auto r = f.remaps.find(key);
-    // World, team and robot entries are visible from every scope (a deliberate difference
-    // from BT.CPP, where nothing crosses a subtree boundary unremapped; docs/trees.md).
-    if (r == f.remaps.end()) {
-      SlotId global = schema_.find(key);
-      if (global != kNoSlot && schema_.info(global).scope <= Scope::Robot)
-        return create ? declareChecked(key, type, schema_.info(global).scope, where) : global;
-    }
-    if (r != f.remaps.end()) {
-      if (!r->second.isLiteral) {
-        key = r->second.parentKey;
-        if (!key.empty() && key[0] == '@') {
-          level = 0;
-          key = key.substr(1);
-        } else {
-          --level;
-        }
-        continue;
-      }
-      return literalSlot(local, r->second, type, where);
-    }
-    if (f.autoremap && key[0] != '_') {
-      --level;
-      continue;
-    }
-    if (!create) return schema_.find(local);
-    return declareChecked(local, type, Scope::Subtree, where);
-  }
-}
-
-// A literal remap (`speed="0.5"` on a SubTree) is a local entry holding that value, typed by its
-// first typed use; without one, the literal's own form decides (int, double, else string).
-SlotId Builder::literalSlot(const std::string& local, const Remap& remap, ValueType type,
-                            const SourceLocation& where) {
-  SlotId existing = schema_.find(local);
-  if (existing != kNoSlot) return declareChecked(local, type, Scope::Subtree, where);
-  ValueType t = type;
-  if (t == ValueType::Any) {
-    t = parseLiteral(ValueType::Int, remap.literal)      ? ValueType::Int
-        : parseLiteral(ValueType::Double, remap.literal) ? ValueType::Double
-                                                         : ValueType::String;
-  }
-  auto v = parseLiteral(t, remap.literal);
-  if (!v) {
-    diag_.error(remap.where, "'" + remap.literal + "' is not a valid " + std::string(toString(t)),
-                "it is used as " + std::string(toString(t)) + " at " + where.str());
-    return kNoSlot;
-  }
-  SlotId id = declareChecked(local, t, Scope::Subtree, where);
-  if (id != kNoSlot) schema_.info(id).initial = *v;
-  return id;
-}
-
-SlotId Builder::key(std::string k, ValueType type, const SourceLocation& where) {
-  const SlotId slot = resolve(scopes_.size() - 1, std::move(k), type, where, true);
-  markReferenced(slot);
-  return slot;
-}
-
-void Builder::markReferenced(SlotId slot) {
-  if (slot == kNoSlot) return;
-  if (slot >= referenced_.size()) referenced_.resize(grownSize(slot, schema_.size()));
-  referenced_[slot] = true;
-}
-
-SlotId Builder::localKey(const std::string& k, ValueType type, const SourceLocation& where) {
-  ScopeFrame& f = scopes_.back();
-  if (scopes_.size() > 1) f.locals.insert(k);
-  return declareChecked(f.prefix.empty() ? k : f.prefix + "/" + k, type,
-                        scopes_.size() == 1 ? Scope::Role : Scope::Subtree, where);
 }
 
 }  // namespace libero

@@ -11,6 +11,12 @@
 
 namespace libero {
 
+// Whether an attribute name can be a port (starts with a letter).
+bool isPortName(std::string_view name);
+// The blackboard key a port's or a remap's text names: `{key}`, `{=}` or `=` (the port's own
+// name); nullopt for a literal.
+std::optional<std::string> referencedKey(const std::string& value, const std::string& portName);
+
 class Builder final : public BuildContext {
  public:
   Builder(const Registry& registry, BlackboardSchema& schema, ParamTable& params,

@@ -9,8 +9,6 @@
 
 namespace libero {
 
-namespace {
-
 bool isPortName(std::string_view name) {
   return !name.empty() && std::isalpha(static_cast<unsigned char>(name[0]));
 }
@@ -23,8 +21,6 @@ std::optional<std::string> referencedKey(const std::string& value, const std::st
   if (value == "=") return portName;
   return std::nullopt;
 }
-
-}  // namespace
 
 std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const NodeDef& def,
                                             const std::vector<std::string>& extraAttributes) {

@@ -1,0 +1,134 @@
+// The builder's blackboard scopes: which slot a key names from where it is written (remaps,
+// _autoremap, world/team/robot entries, literals), with type checks.
+#include "load/builder_impl.hpp"
+
+#include <algorithm>
+
+namespace libero {
+
+namespace {
+
+// The size a by-slot table grows to so that it holds `slot`: at least doubled, since a build
+// adds slots one at a time (growing by one each time was 2% of building a 10,000-node tree).
+std::size_t grownSize(SlotId slot, std::size_t schemaSize) {
+  return std::max<std::size_t>({std::size_t{slot} + 1, schemaSize, 2 * std::size_t{slot}, 64});
+}
+
+}  // namespace
+
+void Builder::pushScope(const std::string& prefix, std::map<std::string, Remap> remaps,
+                        bool autoremap) {
+  scopes_.push_back({prefix, std::move(remaps), autoremap, {}});
+}
+
+void Builder::popScope() { scopes_.pop_back(); }
+
+SlotId Builder::declareChecked(const std::string& qualified, ValueType type, Scope scope,
+                               const SourceLocation& where) {
+  SlotId id = schema_.declare(qualified, type, scope);
+  if (id == kNoSlot) {
+    SlotId existing = schema_.find(qualified);
+    const bool known = existing < firstUse_.size() && firstUse_[existing];
+    diag_.error(where,
+                "blackboard entry '" + qualified + "' is used here as " +
+                    std::string(toString(type)) + " but it is a " +
+                    std::string(toString(schema_.info(existing).type)) + " entry",
+                known ? "first declared at " + firstUse_[existing]->str() : std::string());
+    return kNoSlot;
+  }
+  // Indexed by slot: a map node per bound key was a large part of the build.
+  if (id >= firstUse_.size()) firstUse_.resize(grownSize(id, schema_.size()));
+  if (!firstUse_[id]) firstUse_[id] = where;
+  return id;
+}
+
+SlotId Builder::resolve(std::size_t level, std::string key, ValueType type,
+                        const SourceLocation& where, bool create) {
+  if (!key.empty() && key[0] == '@') {
+    level = 0;
+    key = key.substr(1);
+  }
+  while (true) {
+    const ScopeFrame& f = scopes_[level];
+    if (level > 0 && f.locals.count(key)) {
+      const std::string local = f.prefix + "/" + key;
+      return create ? declareChecked(local, type, Scope::Subtree, where) : schema_.find(local);
+    }
+    if (level == 0) {
+      // declare keeps an existing key's scope: one hash lookup, not a find and a declare.
+      return create ? declareChecked(key, type, Scope::Role, where) : schema_.find(key);
+    }
+    std::string local = f.prefix + "/" + key;
+    auto r = f.remaps.find(key);
+    // World, team and robot entries are visible from every scope (a deliberate difference
+    // from BT.CPP, where nothing crosses a subtree boundary unremapped; docs/trees.md).
+    if (r == f.remaps.end()) {
+      SlotId global = schema_.find(key);
+      if (global != kNoSlot && schema_.info(global).scope <= Scope::Robot)
+        return create ? declareChecked(key, type, schema_.info(global).scope, where) : global;
+    }
+    if (r != f.remaps.end()) {
+      if (!r->second.isLiteral) {
+        key = r->second.parentKey;
+        if (!key.empty() && key[0] == '@') {
+          level = 0;
+          key = key.substr(1);
+        } else {
+          --level;
+        }
+        continue;
+      }
+      return literalSlot(local, r->second, type, where);
+    }
+    if (f.autoremap && key[0] != '_') {
+      --level;
+      continue;
+    }
+    if (!create) return schema_.find(local);
+    return declareChecked(local, type, Scope::Subtree, where);
+  }
+}
+
+// A literal remap (`speed="0.5"` on a SubTree) is a local entry holding that value, typed by its
+// first typed use; without one, the literal's own form decides (int, double, else string).
+SlotId Builder::literalSlot(const std::string& local, const Remap& remap, ValueType type,
+                            const SourceLocation& where) {
+  SlotId existing = schema_.find(local);
+  if (existing != kNoSlot) return declareChecked(local, type, Scope::Subtree, where);
+  ValueType t = type;
+  if (t == ValueType::Any) {
+    t = parseLiteral(ValueType::Int, remap.literal)      ? ValueType::Int
+        : parseLiteral(ValueType::Double, remap.literal) ? ValueType::Double
+                                                         : ValueType::String;
+  }
+  auto v = parseLiteral(t, remap.literal);
+  if (!v) {
+    diag_.error(remap.where, "'" + remap.literal + "' is not a valid " + std::string(toString(t)),
+                "it is used as " + std::string(toString(t)) + " at " + where.str());
+    return kNoSlot;
+  }
+  SlotId id = declareChecked(local, t, Scope::Subtree, where);
+  if (id != kNoSlot) schema_.info(id).initial = *v;
+  return id;
+}
+
+SlotId Builder::key(std::string k, ValueType type, const SourceLocation& where) {
+  const SlotId slot = resolve(scopes_.size() - 1, std::move(k), type, where, true);
+  markReferenced(slot);
+  return slot;
+}
+
+void Builder::markReferenced(SlotId slot) {
+  if (slot == kNoSlot) return;
+  if (slot >= referenced_.size()) referenced_.resize(grownSize(slot, schema_.size()));
+  referenced_[slot] = true;
+}
+
+SlotId Builder::localKey(const std::string& k, ValueType type, const SourceLocation& where) {
+  ScopeFrame& f = scopes_.back();
+  if (scopes_.size() > 1) f.locals.insert(k);
+  return declareChecked(f.prefix.empty() ? k : f.prefix + "/" + k, type,
+                        scopes_.size() == 1 ? Scope::Role : Scope::Subtree, where);
+}
+
+}  // namespace libero
