@@ -228,9 +228,12 @@ void BM_Instantiate(benchmark::State& state) {
 }
 BENCHMARK(BM_Instantiate)->Arg(10000)->Unit(benchmark::kMillisecond);
 
-// The figure: the whole load of a file's text, read and build, until the program is
-// ready to instantiate (its teardown is not timed).
-void BM_LoadBuild(benchmark::State& state) {
+// The whole load of a file's text, read and build, until the program is ready to instantiate
+// (its teardown is not timed). With coldHeap, the process returns its free memory to the system
+// before each load, as the first load of a fresh process finds it: every page the load touches is
+// then a page fault, which on this machine kind costs ~15 us. The other figures keep the heap
+// warm (see main).
+void loadBuild(benchmark::State& state, bool coldHeap) {
   const std::string xml = treeXml(static_cast<int>(state.range(0)));
   for (auto _ : state) {
     Diagnostics diag;
@@ -245,33 +248,14 @@ void BM_LoadBuild(benchmark::State& state) {
     docs.reset();
     schema.reset();
     params.reset();
+    if (coldHeap) malloc_trim(0);
     state.ResumeTiming();
   }
 }
+// The figure.
+void BM_LoadBuild(benchmark::State& state) { loadBuild(state, false); }
 BENCHMARK(BM_LoadBuild)->Arg(10000)->Unit(benchmark::kMillisecond);
-
-// The same load in a process that has just returned its free memory to the system (as the
-// first load of a fresh process does): every page the load touches is then a page fault, which
-// on this machine kind costs ~15 us. The other figures keep the heap warm (see main).
-void BM_LoadBuildColdHeap(benchmark::State& state) {
-  const std::string xml = treeXml(static_cast<int>(state.range(0)));
-  for (auto _ : state) {
-    Diagnostics diag;
-    auto schema = std::make_unique<BlackboardSchema>();
-    auto params = std::make_unique<ParamTable>();
-    auto docs = std::make_unique<std::vector<Document>>();
-    docs->push_back(readXml(xml, kPath, diag));
-    auto program = buildProgram(registry(), *schema, *params, *docs, "", diag);
-    benchmark::DoNotOptimize(program.get());
-    state.PauseTiming();
-    program.reset();
-    docs.reset();
-    schema.reset();
-    params.reset();
-    malloc_trim(0);
-    state.ResumeTiming();
-  }
-}
+void BM_LoadBuildColdHeap(benchmark::State& state) { loadBuild(state, true); }
 BENCHMARK(BM_LoadBuildColdHeap)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
