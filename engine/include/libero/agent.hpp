@@ -13,13 +13,32 @@
 
 namespace libero {
 
-// A hot reload prepared off the loop thread (docs/reload.md, "Threads"): an instance of the new
-// program and, for each of its nodes in pre-order, the node of the running instance (of
-// `from`) whose state it takes over, or -1. Computed from the two programs alone.
+// Which programs the objects of a running instance were made by. A hot reload keeps old
+// objects, and an object points into the program that made it (its NodeInfo, hooks, scripts),
+// so every such program is kept alive, and only those (docs/reload.md, "Memory").
+struct ProgramLineage {
+  std::vector<std::shared_ptr<const Program>> older;  // programs before the current one
+  // Per node of the current program, pre-order: 0 = made by the current program, k = by
+  // older[k - 1]. Empty: every node was made by the current program.
+  std::vector<std::uint32_t> origin;
+};
+
+struct InstanceEdit;
+
+// A hot reload prepared off the loop thread (docs/reload.md, "Threads"). Either an edit of the
+// running instance (made for the instance of `from` with lineage `fromLineage`), or an instance
+// of the new program and, for each of its nodes in pre-order, the node of the running instance
+// (of `from`) whose state it takes over, or -1. Computed from the two programs alone.
 struct PreparedInstance {
   std::unique_ptr<Behavior> root;
   std::shared_ptr<const std::vector<std::int32_t>> predecessor;
   const Program* from = nullptr;
+  std::shared_ptr<InstanceEdit> edit;
+  std::shared_ptr<const ProgramLineage> fromLineage, lineage;  // before and after the edit
+  // What the swap let go of that never ticked or that may own a whole program: released off
+  // the loop thread, with the reload's result.
+  std::vector<std::unique_ptr<Behavior>> unused;
+  std::vector<std::shared_ptr<const void>> released;
 };
 
 // One robot's runtime: its blackboard, composed parameters, motion command, random source and
@@ -36,8 +55,8 @@ class Agent {
   // Replaces the program keeping the runtime state of unchanged nodes (hot reload; see
   // docs/reload.md). Nodes of `restartKinds` (skills whose code changed) are never carried over.
   // Returns the number of nodes whose state was carried over.
-  // With `prepared` made for the running program, the instance and matching are reused and the
-  // swap is a linear pass; otherwise (or when it does not fit) they are made here.
+  // With `prepared` made for the running instance, its edit is applied in place (the cost of
+  // what changed); otherwise (or when it does not fit) the new instance is made and matched here.
   std::size_t reloadProgram(std::shared_ptr<const Program> program,
                             const std::vector<std::string>& restartKinds = {},
                             PreparedInstance* prepared = nullptr);
@@ -59,8 +78,9 @@ class Agent {
   Parameters& parameters() { return values_; }
   Behavior* root() { return root_.get(); }
   const std::shared_ptr<const Program>& program() const { return program_; }
-  // Older programs kept alive because leaves moved by a reload still point into them.
-  std::size_t retainedPrograms() const { return retained_.size(); }
+  // Older programs kept alive because nodes kept by a reload still point into them.
+  std::size_t retainedPrograms() const { return lineage_->older.size(); }
+  const std::shared_ptr<const ProgramLineage>& lineage() const { return lineage_; }
   std::uint64_t cycle() const { return cycle_; }
   std::mt19937_64& rng() { return rng_; }
 
@@ -75,7 +95,7 @@ class Agent {
   MotionCommand motion_;
   std::mt19937_64 rng_;
   std::shared_ptr<const Program> program_;
-  std::vector<std::shared_ptr<const Program>> retained_;  // older programs moved leaves point into
+  std::shared_ptr<const ProgramLineage> lineage_ = std::make_shared<const ProgramLineage>();
   std::unique_ptr<Behavior> root_;
   std::vector<std::pair<ParamId, Value>> overrides_;
   std::uint64_t cycle_ = 0;

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace libero {
@@ -50,6 +51,23 @@ class Behavior {
     onChildReplaced(mine, theirs);
     other.onChildReplaced(theirs, mine);
   }
+
+  // Hot reload (engine/src/reload/edit.cpp): puts `next` in place of child `i` and returns the
+  // child it replaces; the node is told (onChildReplaced).
+  std::unique_ptr<Behavior> replaceChild(std::size_t i, std::unique_ptr<Behavior> next) {
+    std::unique_ptr<Behavior> before = std::exchange(children_[i], std::move(next));
+    onChildReplaced(*before, *children_[i]);
+    return before;
+  }
+  // Hot reload: takes child `i` out and leaves its place empty. Only for a node that is
+  // destroyed afterwards without being ticked or halted again.
+  std::unique_ptr<Behavior> releaseChild(std::size_t i) { return std::move(children_[i]); }
+  // Hot reload: whether an object of this kind, made from an element with the same kind and
+  // fingerprint, may stay in the running instance in place of a fresh one: true when the object
+  // is made from its own element alone, so that its state is all it adds. False for nodes made
+  // from a definition the fingerprint does not cover (a state machine, an arbitrator) and for
+  // nodes that cache their children without onChildReplaced.
+  virtual bool reusableOnReload() const { return true; }
 
   // Short text for traces and `libero tick` (a state machine's state, an arbitrator's
   // intention); empty for most nodes.

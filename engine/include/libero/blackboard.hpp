@@ -36,6 +36,11 @@ class BlackboardSchema {
   SlotInfo& info(SlotId id) { return slots_[id]; }
   std::size_t size() const { return slots_.size(); }
   std::vector<std::string> keys() const;
+  // Hot reload, where `grown` is a copy of this schema that a build extended: the existing slots
+  // it changed (a weak entry made strong, an initial value given), found off the loop thread...
+  std::vector<SlotId> changedIn(const BlackboardSchema& grown) const;
+  // ... and this schema made equal to `grown` by copying only its new and its changed slots.
+  void extend(const BlackboardSchema& grown, const std::vector<SlotId>& changed);
 
  private:
   std::vector<SlotInfo> slots_;

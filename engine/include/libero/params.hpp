@@ -38,6 +38,9 @@ class ParamTable {
   const ParamSpec& spec(ParamId id) const { return specs_[id]; }
   std::size_t size() const { return specs_.size(); }
   std::vector<std::string> names() const;
+  // Hot reload: becomes `grown`, a copy of this table that a build extended (declarations are
+  // never changed, only added), by copying only the new ones.
+  void extend(const ParamTable& grown);
 
  private:
   std::vector<ParamSpec> specs_;

@@ -30,6 +30,9 @@ class Program {
   const std::string& mainId() const;
   // Every node, in pre-order of the main behaviour (subtrees expanded).
   const std::vector<const NodeInfo*>& nodes() const;
+  // Whether `id` names a top-level definition this program compiled: a node of that kind is a
+  // reference to it (a SubTree, a state machine, an arbitrator) and opens a blackboard scope.
+  bool defines(const std::string& id) const;
   // Every file the program was built from (main file and includes), for reload watching.
   const std::vector<std::string>& files() const;
 

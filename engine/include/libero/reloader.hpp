@@ -95,6 +95,7 @@ class Reloader {
   std::vector<std::shared_ptr<const Registry>> registries_;
   std::unique_ptr<ReloadJob> job_;
   std::unique_ptr<ReloadResult> result_;
+  std::unique_ptr<ReloadResult> spent_;  // the last one applied, for the worker to release
   std::atomic<bool> ready_{false};
   bool busy_ = false, stop_ = false;
   std::chrono::steady_clock::time_point last_{};

@@ -27,6 +27,8 @@ class Arbitrator final : public Behavior {
   const ArbitratorSpec& spec() const { return *spec_; }
   std::string detail() const override;
   bool adoptState(Behavior& previous) override;
+  // Its options come from the definition, not the fingerprinted call site.
+  bool reusableOnReload() const override { return false; }
 
   // Why an intention changed; turned into the trace's reason text.
   enum class Cause : std::uint8_t {

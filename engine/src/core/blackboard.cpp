@@ -29,6 +29,24 @@ SlotId BlackboardSchema::declare(const std::string& key, ValueType type, Scope s
   return kNoSlot;
 }
 
+std::vector<SlotId> BlackboardSchema::changedIn(const BlackboardSchema& grown) const {
+  std::vector<SlotId> changed;
+  for (std::size_t i = 0; i < slots_.size() && i < grown.slots_.size(); ++i) {
+    const SlotInfo &a = slots_[i], &b = grown.slots_[i];
+    if (a.type != b.type || a.scope != b.scope || a.initial != b.initial)
+      changed.push_back(static_cast<SlotId>(i));
+  }
+  return changed;
+}
+
+void BlackboardSchema::extend(const BlackboardSchema& grown, const std::vector<SlotId>& changed) {
+  for (SlotId id : changed) slots_[id] = grown.slots_[id];
+  for (std::size_t i = slots_.size(); i < grown.slots_.size(); ++i) {
+    slots_.push_back(grown.slots_[i]);
+    byKey_.emplace(slots_.back().key, static_cast<SlotId>(i));
+  }
+}
+
 SlotId BlackboardSchema::find(const std::string& key) const {
   auto it = byKey_.find(key);
   return it == byKey_.end() ? kNoSlot : it->second;

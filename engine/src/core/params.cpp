@@ -47,6 +47,13 @@ std::vector<std::string> ParamTable::names() const {
   return out;
 }
 
+void ParamTable::extend(const ParamTable& grown) {
+  for (std::size_t i = specs_.size(); i < grown.specs_.size(); ++i) {
+    specs_.push_back(grown.specs_[i]);
+    byName_.emplace(specs_.back().name, static_cast<ParamId>(i));
+  }
+}
+
 Parameters::Parameters(const ParamTable& table) { resize(table); }
 
 void Parameters::resize(const ParamTable& table) {

@@ -31,6 +31,8 @@ class Option final : public Behavior {
 
   std::string detail() const override { return state().name; }
   bool adoptState(Behavior& previous) override;
+  // Its states and transitions come from the definition, not the fingerprinted call site.
+  bool reusableOnReload() const override { return false; }
 
   // Stops an action node that may have been running: BT.CPP's haltChild, except that an option
   // (or a SelectOption) is halted whenever it is not idle, since a target state keeps acting.

@@ -12,6 +12,8 @@ class Option;
 class SelectOption final : public Behavior {
  public:
   SelectOption(const NodeInfo& info, std::vector<std::unique_ptr<Behavior>> options);
+  // It caches its options (no onChildReplaced).
+  bool reusableOnReload() const override { return false; }
   // The option that accepted in the last call, or -1.
   int selected() const { return selected_; }
 

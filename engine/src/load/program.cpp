@@ -36,6 +36,7 @@ std::unique_ptr<Behavior> Program::instantiate(const std::string& id) const {
   return Instantiator(*data_->params).make(*it->second);
 }
 
+bool Program::defines(const std::string& id) const { return data_->definitions.count(id) > 0; }
 const std::string& Program::mainId() const { return data_->mainId; }
 const std::vector<const NodeInfo*>& Program::nodes() const { return data_->nodes; }
 const std::vector<std::string>& Program::files() const { return data_->files; }

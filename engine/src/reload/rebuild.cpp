@@ -1,6 +1,7 @@
 #include "reload/rebuild.hpp"
 
 #include "reload/adopt.hpp"
+#include "reload/edit.hpp"
 
 #include "script/lua_skill.hpp"
 
@@ -69,6 +70,33 @@ void rolesParamsCheck(const TeamDef& def, const ParamTable& params, const Tactic
   }
 }
 
+// Every robot's swap of role `i` made ahead: an edit of its running instance (robots whose
+// instances have the same lineage share the edited lineage).
+void prepare(const ReloadJob& job, std::size_t i, const Program& program,
+             const std::vector<std::string>& restartKinds, std::vector<PreparedInstance>& out) {
+  const std::shared_ptr<const Program>& from = job.running[i];
+  const std::shared_ptr<const EditPlan> plan = planEdit(*from, program, restartKinds);
+  std::vector<std::pair<const ProgramLineage*, std::shared_ptr<const ProgramLineage>>> edited;
+  for (std::size_t k = 0; k < job.players[i]; ++k) {
+    PreparedInstance& p = out.emplace_back();
+    p.from = from.get();
+    const std::shared_ptr<const ProgramLineage>& before = job.lineages[i][k];
+    if (plan) p.edit = prepareEdit(plan, program);
+    if (!p.edit) {  // the edit cannot be planned: match the whole new instance at the swap
+      p.root = program.instantiate();
+      p.predecessor = std::make_shared<const std::vector<std::int32_t>>(
+          planAdoption(*from, program, restartKinds));
+      continue;
+    }
+    p.fromLineage = before;
+    auto same = std::find_if(edited.begin(), edited.end(),
+                             [&](const auto& e) { return e.first == before.get(); });
+    if (same == edited.end())
+      same = edited.insert(edited.end(), {before.get(), editedLineage(*plan, from, *before)});
+    p.lineage = same->second;
+  }
+}
+
 }  // namespace
 
 void describe(const Program& program, const RoleDef& def, std::vector<std::string>& files,
@@ -94,7 +122,7 @@ std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job) {
   std::vector<std::string> names;
   for (std::size_t t = 0; t < job->teams.size(); ++t) {
     const TeamRuntime& team = *job->teams[t];
-    TeamUpdate u{t, job->schemas[t], job->params[t], job->registries[t], nullptr};
+    TeamUpdate u{t, job->schemas[t], job->params[t], job->registries[t], nullptr, {}};
     bool touched = false;
     std::vector<Reloader::LuaSkill> here;
     for (const auto& s : skills)
@@ -136,16 +164,14 @@ std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job) {
       auto p = buildProgram(*u.registry, *u.schema, *u.params, docs, ru.def.main, r->errors);
       if (!p) continue;
       describe(*p, ru.def, ru.files, ru.kinds);
-      if (const Program* from = job->running[i].get()) {
-        auto plan = std::make_shared<const std::vector<std::int32_t>>(
-            planAdoption(*from, *p, r->restartKinds));
-        for (std::size_t k = 0; k < job->players[i]; ++k)
-          ru.prepared.push_back({p->instantiate(), plan, from});
-      }
+      if (job->running[i]) prepare(*job, i, *p, r->restartKinds, ru.prepared);
       ru.program = holding(std::move(p), u.params, u.registry);
       r->roles.push_back(std::move(ru));
     }
-    if (touched) r->teams.push_back(std::move(u));
+    if (!touched) continue;
+    // The loop thread writes the team's schema only in apply, never while a job runs.
+    u.schemaChanged = job->teams[t]->schema().changedIn(*u.schema);
+    r->teams.push_back(std::move(u));
   }
   r->job = std::move(job);
   r->nothing = r->teams.empty();

@@ -27,6 +27,8 @@ struct ReloadJob {
   // do, so that the worker can make their instances ahead.
   std::vector<std::shared_ptr<const Program>> running;
   std::vector<std::size_t> players;
+  // Per role, per robot playing it (in team order): the lineage of its instance.
+  std::vector<std::vector<std::shared_ptr<const ProgramLineage>>> lineages;
 };
 
 struct TeamUpdate {
@@ -35,6 +37,7 @@ struct TeamUpdate {
   std::shared_ptr<ParamTable> params;
   std::shared_ptr<const Registry> registry;
   std::shared_ptr<const Tactics> tactics;  // null: the tactics file did not change
+  std::vector<SlotId> schemaChanged;       // existing slots the build changed (BlackboardSchema::extend)
 };
 
 struct RoleUpdate {

@@ -59,7 +59,9 @@ void Reloader::run() {
     wake_.wait(lock, [&] { return stop_ || job_; });
     if (stop_) return;
     std::unique_ptr<ReloadJob> job = std::move(job_);
+    std::unique_ptr<ReloadResult> spent = std::move(spent_);
     lock.unlock();
+    spent.reset();  // the last swap's leftovers: old programs, fresh nodes it did not use
     {
       std::lock_guard w(watchMutex_);
       job->changed = watcher_->changed();
@@ -112,9 +114,10 @@ bool Reloader::request(bool all) {
   job_->all = all;
   for (const Role& r : roles_) {  // robots and programs: read here, on the thread that changes them
     job_->running.push_back(r.team->program(r.key));
-    std::size_t n = 0;
-    for (const TeamRobot& robot : r.team->robots()) n += robot.role == r.key;
-    job_->players.push_back(n);
+    auto& lineages = job_->lineages.emplace_back();
+    for (const TeamRobot& robot : r.team->robots())
+      if (robot.role == r.key) lineages.push_back(robot.agent->lineage());
+    job_->players.push_back(lineages.size());
   }
   busy_ = true;
   wake_.notify_one();
@@ -156,9 +159,11 @@ bool Reloader::reloadAll(std::string& message) {
 // id in use stays valid), then each robot of a rebuilt role adopts the new program.
 bool Reloader::apply(std::ostream& log, std::string* message) {
   const auto start = std::chrono::steady_clock::now();
-  std::unique_ptr<ReloadResult> r;
   std::lock_guard lock(mutex_);
-  r = std::move(result_);
+  // Released by the worker at its next job (or with the reloader): a result may hold the last
+  // reference to an old program, and fresh nodes the swap did not use.
+  spent_ = std::move(result_);
+  ReloadResult* r = spent_.get();
   ready_ = false;
   if (r->nothing) {
     if (message) *message = "nothing to reload";
@@ -175,8 +180,8 @@ bool Reloader::apply(std::ostream& log, std::string* message) {
   stats_.lastKeptNodes = 0;
   for (TeamUpdate& u : r->teams) {
     TeamRuntime& team = *r->job->teams[u.team];
-    team.schema() = *u.schema;
-    team.params() = *u.params;
+    team.schema().extend(*u.schema, u.schemaChanged);  // the copies only gained entries
+    team.params().extend(*u.params);
     registries_[u.team] = u.registry;
     if (u.tactics) team.replaceTactics(u.tactics);
   }

@@ -1,8 +1,10 @@
 #include <libero/agent.hpp>
 
 #include "reload/adopt.hpp"
+#include "reload/edit.hpp"
 
 #include <optional>
+#include <utility>
 
 namespace libero {
 
@@ -36,39 +38,74 @@ void Agent::setProgram(std::shared_ptr<const Program> program) {
   blackboard_.resetScope(Scope::Subtree);
   values_.resize(params_);
   program_ = std::move(program);
-  retained_.clear();
+  lineage_ = std::make_shared<const ProgramLineage>();  // a new object: prepared edits no longer fit
   root_ = program_ ? program_->instantiate() : nullptr;
 }
+
+namespace {
+
+// The lineage of an instance matched at the swap (no prepared edit): each node's program is
+// found by its NodeInfo, among the current program and the ones the old instance was made by.
+// A linear pass over the instance; only for the fallback.
+std::shared_ptr<const ProgramLineage> lineageOf(const Behavior& root, const Program& current,
+                                                std::vector<std::shared_ptr<const Program>> candidates) {
+  auto owns = [](const Program& p, const NodeInfo& n) {
+    return n.index < p.nodes().size() && p.nodes()[n.index] == &n;
+  };
+  auto lineage = std::make_shared<ProgramLineage>();
+  std::vector<std::uint32_t> remap(candidates.size(), 0);
+  bool older = false;
+  forEachNode(root, [&](const Behavior& b, int) {
+    std::uint32_t o = 0;
+    if (!owns(current, b.info())) {
+      for (std::size_t k = 0; k < candidates.size(); ++k) {
+        if (!owns(*candidates[k], b.info())) continue;
+        if (remap[k] == 0) {
+          lineage->older.push_back(candidates[k]);
+          remap[k] = static_cast<std::uint32_t>(lineage->older.size());
+        }
+        o = remap[k];
+        break;
+      }
+    }
+    older = older || o != 0;
+    lineage->origin.push_back(o);
+  });
+  if (!older) lineage->origin.clear();
+  return lineage;
+}
+
+}  // namespace
 
 std::size_t Agent::reloadProgram(std::shared_ptr<const Program> program,
                                   const std::vector<std::string>& restartKinds, PreparedInstance* prepared) {
   blackboard_.sync();
   values_.resize(params_);
-  const bool ahead = prepared && prepared->root && prepared->from == program_.get();
+  TickContext ctx = context(lastTime_, nullptr, nullptr);
+  const bool forThis = root_ && prepared && prepared->from == program_.get();
+  if (forThis && prepared->edit && prepared->fromLineage == lineage_) {
+    if (std::optional<EditOutcome> r = applyEdit(root_, *prepared->edit, *program_, ctx)) {
+      r->displaced.clear();  // old objects that ticked: here, on the loop thread
+      for (auto& u : r->unused) prepared->unused.push_back(std::move(u));
+      prepared->released.push_back(std::move(program_));
+      prepared->released.push_back(std::exchange(lineage_, prepared->lineage));
+      program_ = std::move(program);
+      return r->kept;
+    }
+  }
+  const bool ahead = forThis && prepared->root;
   std::unique_ptr<Behavior> fresh = ahead ? std::move(prepared->root) : program->instantiate();
   std::size_t kept = 0;
   if (root_) {
-    TickContext ctx = context(lastTime_, nullptr, nullptr);
     std::optional<AdoptResult> r;
     if (ahead) r = adoptPlanned(*root_, *fresh, *prepared->predecessor, ctx);
     kept = (r ? *r : adoptUnchanged(*root_, *fresh, ctx, restartKinds)).kept;
   }
-  if (program_) retained_.push_back(std::move(program_));
+  std::vector<std::shared_ptr<const Program>> candidates = lineage_->older;
+  if (program_) candidates.push_back(std::move(program_));
   program_ = std::move(program);
   root_ = std::move(fresh);
-  // Moved leaves point into the Program they were built from (their NodeInfo, hooks, scripts):
-  // keep every older Program that still owns a node of the running instance, drop the rest. A
-  // node belongs to a program when that program's node table holds it at its index.
-  std::vector<char> owns(retained_.size(), 0);
-  forEachNode(*root_, [&](const Behavior& b, int) {
-    const NodeInfo& n = b.info();
-    for (std::size_t k = 0; k < retained_.size(); ++k) {
-      const auto& nodes = retained_[k]->nodes();
-      if (n.index < nodes.size() && nodes[n.index] == &n) owns[k] = 1;
-    }
-  });
-  std::size_t k = 0;
-  std::erase_if(retained_, [&](const std::shared_ptr<const Program>&) { return !owns[k++]; });
+  lineage_ = lineageOf(*root_, *program_, std::move(candidates));
   return kept;
 }
 

@@ -136,10 +136,11 @@ TEST_CASE(
     Agent& agent = run.agent;
     auto before = run.before;
     auto next = build(f, edited);
-    PreparedInstance prepared{
-        next->instantiate(),
-        std::make_shared<const std::vector<std::int32_t>>(planAdoption(*before, *next, {})),
-        before.get()};
+    PreparedInstance prepared;
+    prepared.root = next->instantiate();
+    prepared.predecessor =
+        std::make_shared<const std::vector<std::int32_t>>(planAdoption(*before, *next, {}));
+    prepared.from = before.get();
     CHECK((*prepared.predecessor)[0] == 0);  // the root, the Sequence, A and B match; C is new
     CHECK(prepared.predecessor->back() == -1);
     f.journal.events.clear();
@@ -167,10 +168,11 @@ TEST_CASE(
       R"(<root main_tree_to_execute="M"><BehaviorTree ID="M"><Act name="B"/></BehaviorTree></root>)");
   auto next = build(f, kBefore);
   // Planned from `other`: the agent runs `before`, so the plan must not be used.
-  PreparedInstance prepared{
-      next->instantiate(),
-      std::make_shared<const std::vector<std::int32_t>>(planAdoption(*other, *next, {})),
-      other.get()};
+  PreparedInstance prepared;
+  prepared.root = next->instantiate();
+  prepared.predecessor =
+      std::make_shared<const std::vector<std::int32_t>>(planAdoption(*other, *next, {}));
+  prepared.from = other.get();
   f.journal.events.clear();
   CHECK(agent.reloadProgram(next, {}, &prepared) >= 3);
   agent.tick(0.1, nullptr);

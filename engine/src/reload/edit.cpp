@@ -1,0 +1,298 @@
+#include "reload/edit.hpp"
+
+#include "reload/adopt.hpp"
+
+#include <algorithm>
+
+namespace libero {
+
+namespace {
+
+// An instance flattened in pre-order: where each node is and how big its subtree is.
+struct ShapeNode {
+  std::int32_t parent;  // -1 for the root
+  std::uint32_t index;  // among the parent's children
+  std::uint32_t size;   // nodes in its subtree, itself included
+  std::uint32_t children;
+  Behavior* object;
+};
+
+void flatten(Behavior& b, std::int32_t parent, std::uint32_t index, std::vector<ShapeNode>& out) {
+  const std::size_t at = out.size();
+  out.push_back({parent, index, 1, static_cast<std::uint32_t>(b.children().size()), &b});
+  for (std::size_t k = 0; k < b.children().size(); ++k)
+    flatten(*b.children()[k], static_cast<std::int32_t>(at), static_cast<std::uint32_t>(k), out);
+  out[at].size = static_cast<std::uint32_t>(out.size() - at);
+}
+
+// The shape of `program`'s instances, from one made here; empty when its pre-order is not the
+// program's node table (then nothing can be planned by index).
+std::vector<ShapeNode> shapeOf(const Behavior& instance, const Program& program) {
+  std::vector<ShapeNode> shape;
+  shape.reserve(program.nodes().size());
+  flatten(const_cast<Behavior&>(instance), -1, 0, shape);
+  if (shape.size() != program.nodes().size()) return {};
+  for (std::size_t i = 0; i < shape.size(); ++i)
+    if (&shape[i].object->info() != program.nodes()[i]) return {};
+  return shape;
+}
+
+// The top-down walk of the new program that decides, node by node, which old object stands for
+// it (docs/reload.md, "The swap").
+class Planner {
+ public:
+  Planner(const std::vector<ShapeNode>& olds, const std::vector<ShapeNode>& news, const Program& to,
+          std::vector<std::int32_t> predecessor, EditPlan& plan)
+      : o_(olds),
+        n_(news),
+        to_(to),
+        pred_(std::move(predecessor)),
+        plan_(plan),
+        taken_(olds.size(), 0) {}
+
+  void run() {
+    plan_.source.assign(n_.size(), -1);
+    if (keepable(0)) {
+      inPlace(0, 0);
+    } else {
+      plan_.replaces.push_back({ref(0), 0});
+      fresh(0, false);
+    }
+    for (std::uint32_t i = 0; i < o_.size(); ++i)
+      if (o_[i].children == 0 && !taken_[i]) plan_.orphans.push_back(ref(i));
+  }
+
+  // A graft takes an old object out of its old parent, which must not stay in the instance
+  // itself. Paths are unique, so it never does; checked because a hole in a live node would be
+  // fatal.
+  bool valid() const {
+    for (const auto& g : plan_.grafts) {
+      const std::int32_t parent = o_[g.old.node].parent;
+      if (parent < 0 || taken_[static_cast<std::size_t>(parent)] == kInPlace) return false;
+    }
+    return true;
+  }
+
+ private:
+  std::uint32_t child(const std::vector<ShapeNode>& s, std::uint32_t i, std::uint32_t k) const {
+    std::uint32_t c = i + 1;
+    while (k-- > 0) c += s[c].size;
+    return c;
+  }
+
+  EditPlan::OldRef ref(std::uint32_t i) {
+    EditPlan::OldRef r{i, static_cast<std::uint32_t>(plan_.steps.size()), 0};
+    for (std::int32_t at = static_cast<std::int32_t>(i); o_[at].parent >= 0; at = o_[at].parent) {
+      plan_.steps.push_back(o_[at].index);
+      ++r.length;
+    }
+    std::reverse(plan_.steps.begin() + r.begin, plan_.steps.end());
+    return r;
+  }
+
+  // Every child of new node j that has a predecessor has it at the same place under old node i.
+  bool aligned(std::uint32_t j, std::uint32_t i) const {
+    if (n_[j].children != o_[i].children) return false;
+    for (std::uint32_t k = 0, cj = j + 1, ci = i + 1; k < n_[j].children;
+         ++k, cj += n_[cj].size, ci += o_[ci].size)
+      if (pred_[cj] >= 0 && pred_[cj] != static_cast<std::int32_t>(ci)) return false;
+    return true;
+  }
+
+  // The old object of j's predecessor may stand for j: a leaf (the rule moves leaves; not the
+  // root, which has no parent), or an inner node whose object is made from its element alone
+  // and whose children line up (each one then is decided on its own).
+  bool keepable(std::uint32_t j) const {
+    const std::int32_t p = pred_[j];
+    if (p < 0) return false;
+    const auto i = static_cast<std::uint32_t>(p);
+    const bool leafs = n_[j].children == 0 && o_[i].children == 0;
+    if (leafs) return j != 0;
+    if (n_[j].children == 0 || o_[i].children == 0) return false;
+    return n_[j].object->reusableOnReload() && aligned(j, i);
+  }
+
+  // Old node i stays as new node j; its children that cannot stay are replaced.
+  void inPlace(std::uint32_t j, std::uint32_t i) {
+    taken_[i] = kInPlace;
+    plan_.source[j] = static_cast<std::int32_t>(i);
+    ++plan_.kept;
+    for (std::uint32_t k = 0; k < n_[j].children; ++k) {
+      const std::uint32_t cj = child(n_, j, k), ci = child(o_, i, k);
+      if (pred_[cj] == static_cast<std::int32_t>(ci) && keepable(cj)) {
+        inPlace(cj, ci);
+      } else {
+        plan_.replaces.push_back({ref(ci), cj});
+        fresh(cj, false);
+      }
+    }
+  }
+
+  // New node j is a fresh object. Under a reference to a definition whose call site changed
+  // (`scope`), ports may bind other entries: inner nodes are fresh there (they adopt state, as
+  // the matching rule says); leaves still move.
+  void fresh(std::uint32_t j, bool scope) {
+    const std::int32_t p = pred_[j];
+    if (p >= 0) plan_.adopts.push_back({j, ref(static_cast<std::uint32_t>(p))});
+    if (p >= 0) taken_[static_cast<std::size_t>(p)] = kAdopted;  // halted at the swap if it fails
+    scope = scope || (p < 0 && to_.defines(n_[j].object->info().id));
+    for (std::uint32_t k = 0; k < n_[j].children; ++k) {
+      const std::uint32_t cj = child(n_, j, k);
+      const std::int32_t q = pred_[cj];
+      const bool leaf =
+          q >= 0 && n_[cj].children == 0 && o_[static_cast<std::size_t>(q)].children == 0;
+      if (leaf || (!scope && keepable(cj))) {
+        plan_.grafts.push_back({j, k, ref(static_cast<std::uint32_t>(q))});
+        inPlace(cj, static_cast<std::uint32_t>(q));
+      } else {
+        fresh(cj, scope);
+      }
+    }
+  }
+
+  const std::vector<ShapeNode>& o_;
+  const std::vector<ShapeNode>& n_;
+  const Program& to_;
+  std::vector<std::int32_t> pred_;
+  EditPlan& plan_;
+  static constexpr char kInPlace = 1, kAdopted = 2;
+  std::vector<char> taken_;  // per old node: 0, or what became of it
+};
+
+// The old node a reference names, when it is there; null otherwise.
+Behavior* resolve(Behavior& root, const EditPlan& plan, const EditPlan::OldRef& r,
+                  const Program& from, std::size_t drop = 0) {
+  Behavior* at = &root;
+  for (std::uint32_t s = 0; s + drop < r.length; ++s) {
+    const std::uint32_t k = plan.steps[r.begin + s];
+    if (k >= at->children().size() || !at->children()[k]) return nullptr;
+    at = at->children()[k].get();
+  }
+  if (drop == 0) {
+    const NodeInfo& want = *from.nodes()[r.node];
+    if (at->info().path != want.path || at->info().fingerprint != want.fingerprint) return nullptr;
+  }
+  return at;
+}
+
+}  // namespace
+
+std::shared_ptr<const EditPlan> planEdit(const Program& from, const Program& to,
+                                         const std::vector<std::string>& restartKinds) {
+  // Instances made here only for their shape: never ticked, destroyed on this thread.
+  const std::unique_ptr<Behavior> oldInstance = from.instantiate(), newInstance = to.instantiate();
+  if (!oldInstance || !newInstance) return nullptr;
+  const std::vector<ShapeNode> olds = shapeOf(*oldInstance, from), news = shapeOf(*newInstance, to);
+  if (olds.empty() || news.empty()) return nullptr;
+  auto plan = std::make_shared<EditPlan>();
+  plan->oldNodes = olds.size();
+  plan->newNodes = news.size();
+  Planner planner(olds, news, to, planAdoption(from, to, restartKinds), *plan);
+  planner.run();
+  return planner.valid() ? plan : nullptr;
+}
+
+std::shared_ptr<InstanceEdit> prepareEdit(std::shared_ptr<const EditPlan> plan, const Program& to) {
+  std::unique_ptr<Behavior> root = to.instantiate();
+  if (!plan || !root) return nullptr;
+  const std::vector<ShapeNode> news = shapeOf(*root, to);
+  if (news.size() != plan->newNodes) return nullptr;
+  auto edit = std::make_shared<InstanceEdit>();
+  for (const auto& g : plan->grafts) edit->graftParents.push_back(news[g.parent].object);
+  for (const auto& a : plan->adopts) edit->adopters.push_back(news[a.fresh].object);
+  for (const auto& r : plan->replaces) {
+    const ShapeNode& at = news[r.fresh];
+    edit->subtrees.push_back(
+        at.parent < 0 ? std::move(root)
+                      : news[static_cast<std::size_t>(at.parent)].object->releaseChild(at.index));
+  }
+  edit->plan = std::move(plan);
+  return edit;  // what is left of `root` (fresh nodes the edit does not use) goes here
+}
+
+std::shared_ptr<const ProgramLineage> editedLineage(const EditPlan& plan,
+                                                    const std::shared_ptr<const Program>& from,
+                                                    const ProgramLineage& old) {
+  auto next = std::make_shared<ProgramLineage>();
+  // remap[o]: the new origin of an old node of origin o (0: not seen yet).
+  std::vector<std::uint32_t> remap(old.older.size() + 1, 0);
+  bool any = false;
+  next->origin.assign(plan.source.size(), 0);
+  for (std::size_t j = 0; j < plan.source.size(); ++j) {
+    const std::int32_t s = plan.source[j];
+    if (s < 0) continue;
+    const std::uint32_t o = old.origin.empty() ? 0 : old.origin[static_cast<std::size_t>(s)];
+    if (remap[o] == 0) {
+      next->older.push_back(o == 0 ? from : old.older[o - 1]);
+      remap[o] = static_cast<std::uint32_t>(next->older.size());
+    }
+    next->origin[j] = remap[o];
+    any = true;
+  }
+  if (!any) next->origin.clear();
+  return next;
+}
+
+std::optional<EditOutcome> applyEdit(std::unique_ptr<Behavior>& root, InstanceEdit& edit,
+                                     const Program& from, TickContext& ctx) {
+  const EditPlan& plan = *edit.plan;
+  if (!root || edit.subtrees.size() != plan.replaces.size() || from.nodes().size() != plan.oldNodes)
+    return std::nullopt;
+  // Every old node named, found before anything changes: all or nothing.
+  struct Spot {
+    Behavior* parent;
+    std::uint32_t index;
+  };
+  std::vector<Spot> replaceAt, graftFrom;
+  std::vector<Behavior*> adoptFrom, orphans;
+  replaceAt.reserve(plan.replaces.size());
+  graftFrom.reserve(plan.grafts.size());
+  adoptFrom.reserve(plan.adopts.size());
+  orphans.reserve(plan.orphans.size());
+  auto spot = [&](const EditPlan::OldRef& r, std::vector<Spot>& out) {
+    if (!resolve(*root, plan, r, from)) return false;
+    Behavior* parent = r.length ? resolve(*root, plan, r, from, 1) : nullptr;
+    out.push_back({parent, r.length ? plan.steps[r.begin + r.length - 1] : 0});
+    return true;
+  };
+  for (const auto& r : plan.replaces)
+    if (!spot(r.at, replaceAt)) return std::nullopt;
+  for (const auto& g : plan.grafts)
+    if (!g.old.length || !spot(g.old, graftFrom)) return std::nullopt;
+  for (const auto& a : plan.adopts) {
+    adoptFrom.push_back(resolve(*root, plan, a.old, from));
+    if (!adoptFrom.back()) return std::nullopt;
+  }
+  for (const auto& r : plan.orphans) {
+    orphans.push_back(resolve(*root, plan, r, from));
+    if (!orphans.back()) return std::nullopt;
+  }
+
+  EditOutcome out;
+  out.kept = plan.kept;
+  for (std::size_t k = 0; k < adoptFrom.size(); ++k) {
+    Behavior& prev = *adoptFrom[k];
+    if (edit.adopters[k]->adoptState(prev))
+      ++out.kept;
+    else if (prev.children().empty() && prev.status() == Status::Running)
+      prev.halt(ctx);
+  }
+  // As the matching rule: running leaves that found no successor, in pre-order.
+  for (Behavior* b : orphans)
+    if (b->status() == Status::Running) b->halt(ctx);
+  for (std::size_t k = 0; k < plan.grafts.size(); ++k) {
+    std::unique_ptr<Behavior> old = graftFrom[k].parent->releaseChild(graftFrom[k].index);
+    out.unused.push_back(edit.graftParents[k]->replaceChild(plan.grafts[k].index, std::move(old)));
+  }
+  for (std::size_t k = 0; k < plan.replaces.size(); ++k) {
+    std::unique_ptr<Behavior>& fresh = edit.subtrees[k];
+    if (!replaceAt[k].parent)
+      out.displaced.push_back(std::exchange(root, std::move(fresh)));
+    else
+      out.displaced.push_back(
+          replaceAt[k].parent->replaceChild(replaceAt[k].index, std::move(fresh)));
+  }
+  return out;
+}
+
+}  // namespace libero

@@ -1,0 +1,86 @@
+#pragma once
+// Hot reload by editing the running instance in place (docs/reload.md, "The swap"): the
+// matching rule of adopt.hpp, planned on the worker from the two programs, applied at the swap
+// by touching only what changed. The running instance stays; every node whose old object may
+// stand for the new node (same path, kind and fingerprint, a leaf or a reusable inner node
+// whose children line up) keeps its object; only the other nodes are replaced by fresh ones
+// made on the worker, and unchanged old nodes under a replaced one are grafted into it.
+#include <libero/agent.hpp>
+#include <libero/behavior.hpp>
+#include <libero/program.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace libero {
+
+// What changes, from the programs alone (one per role; every robot's instance of `from` is
+// edited the same way). Old nodes are named by their child indices from the root.
+struct EditPlan {
+  struct OldRef {
+    std::uint32_t node = 0;   // pre-order index in `from` (checked at the swap: same path)
+    std::uint32_t begin = 0;  // its child indices from the root: steps[begin, begin + length)
+    std::uint32_t length = 0;
+  };
+  // The old node `at` (the root when at.length is 0; otherwise its parent keeps its object)
+  // gives its place to the fresh subtree rooted at node `fresh` of the new program.
+  struct Replace {
+    OldRef at;
+    std::uint32_t fresh = 0;
+  };
+  // In a fresh subtree: child `index` of fresh node `parent` is the old object `old`.
+  struct Graft {
+    std::uint32_t parent = 0, index = 0;
+    OldRef old;
+  };
+  // A fresh node that takes over the state of its predecessor (Behavior::adoptState).
+  struct Adopt {
+    std::uint32_t fresh = 0;
+    OldRef old;
+  };
+  std::vector<std::uint32_t> steps;
+  std::vector<Replace> replaces;
+  std::vector<Graft> grafts;
+  std::vector<Adopt> adopts;
+  std::vector<OldRef> orphans;  // old leaves no new node keeps: halted if running (pre-order)
+  // For every node of the new program (pre-order): the old node whose object stands for it,
+  // or -1 (a fresh object). Gives the lineage of the edited instance.
+  std::vector<std::int32_t> source;
+  std::size_t kept = 0;  // new nodes that are old objects
+  std::size_t oldNodes = 0, newNodes = 0;
+};
+
+// Null when the instances of the programs do not have the pre-order their node tables say.
+std::shared_ptr<const EditPlan> planEdit(const Program& from, const Program& to,
+                                         const std::vector<std::string>& restartKinds);
+
+// One robot's part, made on the worker: the fresh subtrees of a plan cut from a fresh instance
+// of `to` (the rest of it is destroyed there, never ticked), and the fresh nodes the grafts and
+// adoptions name.
+struct InstanceEdit {
+  std::shared_ptr<const EditPlan> plan;
+  std::vector<std::unique_ptr<Behavior>> subtrees;  // one per plan->replaces
+  std::vector<Behavior*> graftParents;              // one per plan->grafts
+  std::vector<Behavior*> adopters;                  // one per plan->adopts
+};
+std::shared_ptr<InstanceEdit> prepareEdit(std::shared_ptr<const EditPlan> plan, const Program& to);
+
+// The lineage of an instance of `from` (with lineage `old`) after `plan`.
+std::shared_ptr<const ProgramLineage> editedLineage(const EditPlan& plan,
+                                                    const std::shared_ptr<const Program>& from,
+                                                    const ProgramLineage& old);
+
+struct EditOutcome {
+  std::size_t kept = 0;
+  std::vector<std::unique_ptr<Behavior>> displaced;  // old nodes that ticked: destroy here
+  std::vector<std::unique_ptr<Behavior>> unused;     // fresh nodes never ticked
+};
+// Applies a prepared edit to `root`, an instance of `from`. Checks first that every old node
+// the plan names is where it says (same path); nothing changes when one is not.
+std::optional<EditOutcome> applyEdit(std::unique_ptr<Behavior>& root, InstanceEdit& edit,
+                                     const Program& from, TickContext& ctx);
+
+}  // namespace libero
