@@ -35,9 +35,8 @@ struct PreparedInstance {
   const Program* from = nullptr;
   std::shared_ptr<InstanceEdit> edit;
   std::shared_ptr<const ProgramLineage> fromLineage, lineage;  // before and after the edit
-  // What the swap let go of that never ticked or that may own a whole program: released off
-  // the loop thread, with the reload's result.
-  std::vector<std::unique_ptr<Behavior>> unused;
+  // What the swap let go of that may hold the last reference to a program: released off the
+  // loop thread, with the reload's result (as the fresh nodes the edit did not use).
   std::vector<std::shared_ptr<const void>> released;
 };
 

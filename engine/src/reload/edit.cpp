@@ -206,6 +206,12 @@ std::shared_ptr<InstanceEdit> prepareEdit(std::shared_ptr<const EditPlan> plan, 
         at.parent < 0 ? std::move(root)
                       : news[static_cast<std::size_t>(at.parent)].object->releaseChild(at.index));
   }
+  edit->replaceAt.reserve(plan->replaces.size());
+  edit->displaced.reserve(plan->replaces.size());
+  edit->graftFrom.reserve(plan->grafts.size());
+  edit->unused.reserve(plan->grafts.size());
+  edit->adoptFrom.reserve(plan->adopts.size());
+  edit->orphans.reserve(plan->orphans.size());
   edit->plan = std::move(plan);
   return edit;  // what is left of `root` (fresh nodes the edit does not use) goes here
 }
@@ -233,66 +239,58 @@ std::shared_ptr<const ProgramLineage> editedLineage(const EditPlan& plan,
   return next;
 }
 
-std::optional<EditOutcome> applyEdit(std::unique_ptr<Behavior>& root, InstanceEdit& edit,
+std::optional<std::size_t> applyEdit(std::unique_ptr<Behavior>& root, InstanceEdit& e,
                                      const Program& from, TickContext& ctx) {
-  const EditPlan& plan = *edit.plan;
-  if (!root || edit.subtrees.size() != plan.replaces.size() || from.nodes().size() != plan.oldNodes)
+  const EditPlan& plan = *e.plan;
+  if (!root || e.subtrees.size() != plan.replaces.size() || from.nodes().size() != plan.oldNodes)
     return std::nullopt;
   // Every old node named, found before anything changes: all or nothing.
-  struct Spot {
-    Behavior* parent;
-    std::uint32_t index;
-  };
-  std::vector<Spot> replaceAt, graftFrom;
-  std::vector<Behavior*> adoptFrom, orphans;
-  replaceAt.reserve(plan.replaces.size());
-  graftFrom.reserve(plan.grafts.size());
-  adoptFrom.reserve(plan.adopts.size());
-  orphans.reserve(plan.orphans.size());
-  auto spot = [&](const EditPlan::OldRef& r, std::vector<Spot>& out) {
+  e.replaceAt.clear();
+  e.graftFrom.clear();
+  e.adoptFrom.clear();
+  e.orphans.clear();
+  auto spot = [&](const EditPlan::OldRef& r, std::vector<InstanceEdit::Spot>& out) {
     if (!resolve(*root, plan, r, from)) return false;
     Behavior* parent = r.length ? resolve(*root, plan, r, from, 1) : nullptr;
     out.push_back({parent, r.length ? plan.steps[r.begin + r.length - 1] : 0});
     return true;
   };
+  auto node = [&](const EditPlan::OldRef& r, std::vector<Behavior*>& out) {
+    out.push_back(resolve(*root, plan, r, from));
+    return out.back() != nullptr;
+  };
   for (const auto& r : plan.replaces)
-    if (!spot(r.at, replaceAt)) return std::nullopt;
+    if (!spot(r.at, e.replaceAt)) return std::nullopt;
   for (const auto& g : plan.grafts)
-    if (!g.old.length || !spot(g.old, graftFrom)) return std::nullopt;
-  for (const auto& a : plan.adopts) {
-    adoptFrom.push_back(resolve(*root, plan, a.old, from));
-    if (!adoptFrom.back()) return std::nullopt;
-  }
-  for (const auto& r : plan.orphans) {
-    orphans.push_back(resolve(*root, plan, r, from));
-    if (!orphans.back()) return std::nullopt;
-  }
+    if (!g.old.length || !spot(g.old, e.graftFrom)) return std::nullopt;
+  for (const auto& a : plan.adopts)
+    if (!node(a.old, e.adoptFrom)) return std::nullopt;
+  for (const auto& r : plan.orphans)
+    if (!node(r, e.orphans)) return std::nullopt;
 
-  EditOutcome out;
-  out.kept = plan.kept;
-  for (std::size_t k = 0; k < adoptFrom.size(); ++k) {
-    Behavior& prev = *adoptFrom[k];
-    if (edit.adopters[k]->adoptState(prev))
-      ++out.kept;
+  std::size_t kept = plan.kept;
+  for (std::size_t k = 0; k < e.adoptFrom.size(); ++k) {
+    Behavior& prev = *e.adoptFrom[k];
+    if (e.adopters[k]->adoptState(prev))
+      ++kept;
     else if (prev.children().empty() && prev.status() == Status::Running)
       prev.halt(ctx);
   }
   // As the matching rule: running leaves that found no successor, in pre-order.
-  for (Behavior* b : orphans)
+  for (Behavior* b : e.orphans)
     if (b->status() == Status::Running) b->halt(ctx);
   for (std::size_t k = 0; k < plan.grafts.size(); ++k) {
-    std::unique_ptr<Behavior> old = graftFrom[k].parent->releaseChild(graftFrom[k].index);
-    out.unused.push_back(edit.graftParents[k]->replaceChild(plan.grafts[k].index, std::move(old)));
+    std::unique_ptr<Behavior> old = e.graftFrom[k].parent->releaseChild(e.graftFrom[k].index);
+    e.unused.push_back(e.graftParents[k]->replaceChild(plan.grafts[k].index, std::move(old)));
   }
   for (std::size_t k = 0; k < plan.replaces.size(); ++k) {
-    std::unique_ptr<Behavior>& fresh = edit.subtrees[k];
-    if (!replaceAt[k].parent)
-      out.displaced.push_back(std::exchange(root, std::move(fresh)));
-    else
-      out.displaced.push_back(
-          replaceAt[k].parent->replaceChild(replaceAt[k].index, std::move(fresh)));
+    std::unique_ptr<Behavior>& fresh = e.subtrees[k];
+    const InstanceEdit::Spot& at = e.replaceAt[k];
+    e.displaced.push_back(at.parent ? at.parent->replaceChild(at.index, std::move(fresh))
+                                    : std::exchange(root, std::move(fresh)));
   }
-  return out;
+  e.displaced.clear();  // they ticked: destroyed here, on the loop thread
+  return kept;
 }
 
 }  // namespace libero

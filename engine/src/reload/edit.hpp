@@ -65,6 +65,15 @@ struct InstanceEdit {
   std::vector<std::unique_ptr<Behavior>> subtrees;  // one per plan->replaces
   std::vector<Behavior*> graftParents;              // one per plan->grafts
   std::vector<Behavior*> adopters;                  // one per plan->adopts
+  // Room the swap fills, reserved here so that it allocates nothing on the loop thread.
+  struct Spot {
+    Behavior* parent;
+    std::uint32_t index;
+  };
+  std::vector<Spot> replaceAt, graftFrom;
+  std::vector<Behavior*> adoptFrom, orphans;
+  std::vector<std::unique_ptr<Behavior>> displaced;  // old nodes that ticked: destroyed by the swap
+  std::vector<std::unique_ptr<Behavior>> unused;     // fresh nodes the grafts put out: never ticked
 };
 std::shared_ptr<InstanceEdit> prepareEdit(std::shared_ptr<const EditPlan> plan, const Program& to);
 
@@ -73,14 +82,11 @@ std::shared_ptr<const ProgramLineage> editedLineage(const EditPlan& plan,
                                                     const std::shared_ptr<const Program>& from,
                                                     const ProgramLineage& old);
 
-struct EditOutcome {
-  std::size_t kept = 0;
-  std::vector<std::unique_ptr<Behavior>> displaced;  // old nodes that ticked: destroy here
-  std::vector<std::unique_ptr<Behavior>> unused;     // fresh nodes never ticked
-};
-// Applies a prepared edit to `root`, an instance of `from`. Checks first that every old node
-// the plan names is where it says (same path); nothing changes when one is not.
-std::optional<EditOutcome> applyEdit(std::unique_ptr<Behavior>& root, InstanceEdit& edit,
+// Applies a prepared edit to `root`, an instance of `from`, and returns the number of nodes
+// whose state was carried over. Checks first that every old node the plan names is where it
+// says (same path and fingerprint); nothing changes when one is not. The old nodes it replaced
+// are destroyed; the fresh ones it did not use stay in edit.unused.
+std::optional<std::size_t> applyEdit(std::unique_ptr<Behavior>& root, InstanceEdit& edit,
                                      const Program& from, TickContext& ctx);
 
 }  // namespace libero

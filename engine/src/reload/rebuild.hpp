@@ -37,7 +37,7 @@ struct TeamUpdate {
   std::shared_ptr<ParamTable> params;
   std::shared_ptr<const Registry> registry;
   std::shared_ptr<const Tactics> tactics;  // null: the tactics file did not change
-  std::vector<SlotId> schemaChanged;       // existing slots the build changed (BlackboardSchema::extend)
+  std::vector<SlotId> schemaChanged;  // existing slots the build changed (BlackboardSchema::extend)
 };
 
 struct RoleUpdate {

@@ -5,7 +5,9 @@
 #include "reload/watcher.hpp"
 #include "script/lua_skill_module.hpp"
 
+#include <cstdio>
 #include <sstream>
+#include <string_view>
 
 namespace libero {
 
@@ -130,10 +132,10 @@ void Reloader::waitIdle() {
 }
 
 bool Reloader::poll(std::ostream& log) {
-  bool swapped = ready_ && apply(log, nullptr);
+  if (ready_ && apply(log, nullptr)) return true;  // the next check waits for the next cycle
   auto now = std::chrono::steady_clock::now();
   if (std::chrono::duration<double>(now - last_).count() >= interval && request(false)) last_ = now;
-  return swapped;
+  return false;
 }
 
 bool Reloader::check(std::ostream& log) {
@@ -169,11 +171,11 @@ bool Reloader::apply(std::ostream& log, std::string* message) {
     if (message) *message = "nothing to reload";
     return false;
   }
-  lastErrors_ = r->errors;
+  std::swap(lastErrors_, r->errors);
   if (!r->ok) {
     ++stats_.rejected;
     stats_.lastBuildSeconds = r->buildSeconds;
-    log << "libero: reload: " << r->message << "\n" << r->errors.str();
+    log << "libero: reload: " << r->message << "\n" << lastErrors_.str();
     if (message) *message = r->message;
     return false;
   }
@@ -182,27 +184,29 @@ bool Reloader::apply(std::ostream& log, std::string* message) {
     TeamRuntime& team = *r->job->teams[u.team];
     team.schema().extend(*u.schema, u.schemaChanged);  // the copies only gained entries
     team.params().extend(*u.params);
-    registries_[u.team] = u.registry;
+    std::swap(registries_[u.team], u.registry);  // the old one is released with the result
     if (u.tactics) team.replaceTactics(u.tactics);
   }
   for (RoleUpdate& ru : r->roles) {
     Role& role = roles_[ru.role];
-    role.def = std::move(ru.def);
-    role.files = std::move(ru.files);
-    role.kinds = std::move(ru.kinds);
+    std::swap(role.def, ru.def);  // swaps: what they held is released with the result
+    std::swap(role.files, ru.files);
+    std::swap(role.kinds, ru.kinds);
     stats_.lastKeptNodes +=
         role.team->replaceProgram(role.key, ru.program, r->restartKinds, &ru.prepared);
   }
-  luaSkills_ = r->luaSkills;
+  std::swap(luaSkills_, r->luaSkills);
   ++stats_.reloads;
   const auto end = std::chrono::steady_clock::now();
   stats_.lastBuildSeconds = r->buildSeconds;
   stats_.lastSwapSeconds = std::chrono::duration<double>(end - start).count();
   stats_.lastLatencySeconds = std::chrono::duration<double>(end - r->seen).count();
-  const std::string text =
-      r->message + " in " + std::to_string(stats_.lastLatencySeconds * 1000) + " ms";
-  log << "libero: reload: " << text << "\n";
-  if (message) *message = text;
+  char latency[32];  // formatted without allocating: this is still the swap's cycle
+  const int n =
+      std::snprintf(latency, sizeof latency, " in %.3f ms", stats_.lastLatencySeconds * 1000);
+  const std::string_view in(latency, n > 0 ? static_cast<std::size_t>(n) : 0);
+  log << "libero: reload: " << r->message << in << "\n";
+  if (message) *message = r->message + std::string(in);
   return true;
 }
 

@@ -84,13 +84,13 @@ std::size_t Agent::reloadProgram(std::shared_ptr<const Program> program,
   TickContext ctx = context(lastTime_, nullptr, nullptr);
   const bool forThis = root_ && prepared && prepared->from == program_.get();
   if (forThis && prepared->edit && prepared->fromLineage == lineage_) {
-    if (std::optional<EditOutcome> r = applyEdit(root_, *prepared->edit, *program_, ctx)) {
-      r->displaced.clear();  // old objects that ticked: here, on the loop thread
-      for (auto& u : r->unused) prepared->unused.push_back(std::move(u));
+    if (std::optional<std::size_t> kept = applyEdit(root_, *prepared->edit, *program_, ctx)) {
+      // The old program and lineage may be the last references to programs: released with the
+      // prepared instance, off the loop thread.
       prepared->released.push_back(std::move(program_));
       prepared->released.push_back(std::exchange(lineage_, prepared->lineage));
       program_ = std::move(program);
-      return r->kept;
+      return *kept;
     }
   }
   const bool ahead = forThis && prepared->root;
