@@ -183,6 +183,8 @@ std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job) {
   r->message =
       r->ok ? "reloaded " + list
             : std::to_string(r->errors.size()) + " error(s); kept the running program of " + list;
+  r->line = "libero: reload: " + r->message;
+  r->line.reserve(r->line.size() + 32);
   r->buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -52,6 +52,7 @@ struct ReloadResult {
   bool nothing = false;  // nothing uses the changed files
   bool ok = false;
   std::string message;
+  std::string line;  // "libero: reload: <message>", with room for the latency the swap appends
   Diagnostics errors;
   std::vector<TeamUpdate> teams;
   std::vector<RoleUpdate> roles;

@@ -5,6 +5,7 @@
 #include "reload/watcher.hpp"
 #include "script/lua_skill_module.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <string_view>
@@ -201,11 +202,13 @@ bool Reloader::apply(std::ostream& log, std::string* message) {
   stats_.lastBuildSeconds = r->buildSeconds;
   stats_.lastSwapSeconds = std::chrono::duration<double>(end - start).count();
   stats_.lastLatencySeconds = std::chrono::duration<double>(end - r->seen).count();
-  char latency[32];  // formatted without allocating: this is still the swap's cycle
+  // Still the swap's cycle: formatted into room the worker reserved, written at once.
+  char latency[32];
   const int n =
       std::snprintf(latency, sizeof latency, " in %.3f ms", stats_.lastLatencySeconds * 1000);
-  const std::string_view in(latency, n > 0 ? static_cast<std::size_t>(n) : 0);
-  log << "libero: reload: " << r->message << in << "\n";
+  const std::string_view in(latency, std::clamp<std::size_t>(n, 0, sizeof latency - 1));
+  r->line.append(in).push_back('\n');
+  log.write(r->line.data(), static_cast<std::streamsize>(r->line.size()));
   if (message) *message = r->message + std::string(in);
   return true;
 }
