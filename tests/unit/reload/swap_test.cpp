@@ -1,0 +1,147 @@
+// The reloader's swap as a match sees it: the worker prepares an edit of every robot's running
+// instance, the loop thread applies it between two ticks; untouched nodes keep their objects,
+// the team's tables grow by what the new program declared.
+#include <libero/match.hpp>
+#include <libero/reloader.hpp>
+
+#include "reload_files.hpp"
+#include "support/fixtures.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <sstream>
+
+using namespace libero;
+using namespace libero::test;
+
+namespace {
+
+std::string tree(const std::string& last) {
+  std::string x = R"(<root main_tree_to_execute="M"><BehaviorTree ID="M"><ReactiveSequence>)";
+  for (int i = 0; i < 10; ++i)
+    x += "<Sequence name=\"s" + std::to_string(i) + "\"><Check name=\"c" + std::to_string(i) +
+         "\"/><AlwaysSuccess/></Sequence>";
+  return x + last + "</ReactiveSequence></BehaviorTree></root>";
+}
+
+struct Team {
+  Fixture f;
+  ReloadFiles files;
+  std::string file = files.write("big.xml", tree(R"(<Act name="E"/>)"));
+  std::unique_ptr<TeamRuntime> team;
+  explicit Team(int robots) {
+    f.script("E", {Status::Running});
+    TeamDef def;
+    def.name = "T";
+    RoleDef r;
+    r.name = "big";
+    r.behavior = file;
+    def.roles["big"] = r;
+    for (int n = 1; n <= robots; ++n) def.robots.push_back({n, "big", {}});
+    team = std::make_unique<TeamRuntime>(0, def, f.registry);
+    Diagnostics diag;
+    REQUIRE(team->build(diag));
+  }
+  void tick(double t) {
+    for (auto& r : team->robots()) r.agent->tick(t, nullptr);
+  }
+  std::vector<const Behavior*> objects(TeamRobot& robot) {
+    std::vector<const Behavior*> out;
+    forEachNode(*robot.agent->root(), [&](const Behavior& b, int) { out.push_back(&b); });
+    return out;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("reloader: every robot's instance is edited in place; untouched nodes keep their objects",
+          "[reload]") {
+  Team t(3);
+  Reloader reloader({t.team.get()});
+  t.tick(0.0);
+  std::vector<std::vector<const Behavior*>> before;
+  for (auto& r : t.team->robots()) before.push_back(t.objects(r));
+  t.files.write("big.xml", tree(R"(<Act name="E" value="2"/>)"));
+  std::ostringstream log;
+  t.f.journal.events.clear();
+  REQUIRE(reloader.check(log));
+  CHECK(t.f.journal.count("halt:E") == 3);
+  CHECK(reloader.stats().lastKeptNodes == 3 * (before[0].size() - 1));
+  for (std::size_t k = 0; k < before.size(); ++k) {
+    std::vector<const Behavior*> now = t.objects(t.team->robots()[k]);
+    REQUIRE(now.size() == before[k].size());
+    now.pop_back();  // E, the edited node
+    before[k].pop_back();
+    CHECK(now == before[k]);
+    CHECK(t.team->robots()[k].agent->retainedPrograms() == 1);
+  }
+  t.f.journal.events.clear();
+  t.tick(0.1);
+  CHECK(t.f.journal.count("start:E") == 3);
+  CHECK(t.f.journal.count("check:c9") == 3);
+  CHECK(log.str().find("libero: reload: reloaded big in ") != std::string::npos);
+}
+
+TEST_CASE("reloader: a reload that declares new keys grows the team's schema with them",
+          "[reload]") {
+  Team t(2);
+  Reloader reloader({t.team.get()});
+  t.tick(0.0);
+  const std::size_t slots = t.team->schema().size();
+  CHECK(t.team->schema().find("fresh_key") == kNoSlot);
+  t.files.write("big.xml",
+                tree(R"(<SetBlackboard value="7" output_key="{fresh_key}"/><Act name="E"/>)"));
+  std::ostringstream log;
+  REQUIRE(reloader.check(log));
+  const SlotId id = t.team->schema().find("fresh_key");
+  REQUIRE(id != kNoSlot);
+  CHECK(t.team->schema().size() > slots);
+  t.tick(0.1);
+  for (auto& r : t.team->robots()) {
+    const auto* v = r.agent->blackboard().get<std::int64_t>(id);
+    REQUIRE(v);
+    CHECK(*v == 7);
+  }
+  // A second edit against the grown schema still builds and swaps.
+  t.files.write("big.xml",
+                tree(R"(<SetBlackboard value="8" output_key="{fresh_key}"/><Act name="E"/>)"));
+  REQUIRE(reloader.check(log));
+  t.tick(0.2);
+  CHECK(*t.team->robots()[0].agent->blackboard().get<std::int64_t>(id) == 8);
+}
+
+TEST_CASE("reload: a team's schema takes a build's new and changed slots, and only those",
+          "[reload]") {
+  BlackboardSchema team;
+  const SlotId weak = team.declare("weak", ValueType::Any, Scope::Role);
+  const SlotId kept = team.declare("kept", ValueType::Double, Scope::Robot);
+  BlackboardSchema grown = team;                       // the worker's copy
+  grown.declare("weak", ValueType::Int, Scope::Role);  // a weak entry made strong
+  const SlotId added = grown.declare("added", ValueType::Bool, Scope::Team);
+  const std::vector<SlotId> changed = team.changedIn(grown);
+  CHECK(changed == std::vector<SlotId>{weak});
+  team.extend(grown, changed);
+  CHECK(team.size() == grown.size());
+  CHECK(team.info(weak).type == ValueType::Int);
+  CHECK(team.info(kept).type == ValueType::Double);
+  CHECK(team.find("added") == added);
+  CHECK(team.info(added).scope == Scope::Team);
+}
+
+TEST_CASE("reload: a team's parameter table takes a build's new declarations", "[reload]") {
+  ParamTable team;
+  ParamSpec speed;
+  speed.name = "speed";
+  speed.type = ValueType::Double;
+  speed.defaultValue = 0.5;
+  const ParamId first = team.declare(speed);
+  ParamTable grown = team;
+  ParamSpec range = speed;
+  range.name = "range";
+  const ParamId added = grown.declare(range);
+  team.extend(grown);
+  CHECK(team.size() == 2);
+  CHECK(team.find("speed") == first);
+  CHECK(team.find("range") == added);
+  CHECK(team.spec(added).name == "range");
+}
