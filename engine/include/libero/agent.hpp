@@ -25,13 +25,10 @@ struct ProgramLineage {
 
 struct InstanceEdit;
 
-// A hot reload prepared off the loop thread (docs/reload.md, "Threads"). Either an edit of the
-// running instance (made for the instance of `from` with lineage `fromLineage`), or an instance
-// of the new program and, for each of its nodes in pre-order, the node of the running instance
-// (of `from`) whose state it takes over, or -1. Computed from the two programs alone.
+// A hot reload prepared off the loop thread (docs/reload.md, "The swap"): an edit of the
+// running instance, made for an instance of `from` whose lineage is `fromLineage`. Computed
+// from the two programs alone.
 struct PreparedInstance {
-  std::unique_ptr<Behavior> root;
-  std::shared_ptr<const std::vector<std::int32_t>> predecessor;
   const Program* from = nullptr;
   std::shared_ptr<InstanceEdit> edit;
   std::shared_ptr<const ProgramLineage> fromLineage, lineage;  // before and after the edit

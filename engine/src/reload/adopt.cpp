@@ -28,11 +28,6 @@ bool same(const NodeInfo& a, const NodeInfo& b, const std::vector<std::string>& 
   return true;
 }
 
-void flatten(Behavior& b, Behavior* parent, std::size_t i, std::vector<Place>& out) {
-  out.push_back({&b, parent, i});
-  for (std::size_t k = 0; k < b.children().size(); ++k) flatten(*b.children()[k], &b, k, out);
-}
-
 struct Move {
   Behavior* freshParent;
   std::size_t freshIndex;
@@ -88,44 +83,6 @@ std::vector<std::int32_t> planAdoption(const Program& old, const Program& fresh,
       plan[j] = it->second;
   }
   return plan;
-}
-
-std::optional<AdoptResult> adoptPlanned(Behavior& oldRoot, Behavior& newRoot,
-                                        const std::vector<std::int32_t>& predecessor,
-                                        TickContext& ctx) {
-  std::vector<Place> olds, news;
-  olds.reserve(predecessor.size());
-  news.reserve(predecessor.size());
-  flatten(oldRoot, nullptr, 0, olds);
-  flatten(newRoot, nullptr, 0, news);
-  if (news.size() != predecessor.size()) return std::nullopt;
-  for (std::int32_t i : predecessor)
-    if (i >= static_cast<std::int32_t>(olds.size()))
-      return std::nullopt;  // not the planned-from instance
-  std::vector<char> taken(olds.size(), 0);
-  std::vector<Move> moves;
-  AdoptResult r;
-  for (std::size_t j = 0; j < news.size(); ++j) {
-    const std::int32_t i = predecessor[j];
-    if (i < 0) continue;
-    const Place& prev = olds[static_cast<std::size_t>(i)];
-    Behavior& fresh = *news[j].node;
-    const bool leaf = fresh.children().empty() && prev.node->children().empty();
-    if (leaf && news[j].parent && prev.parent)
-      moves.push_back({news[j].parent, news[j].index, prev});
-    else if (!fresh.adoptState(*prev.node))
-      continue;
-    taken[static_cast<std::size_t>(i)] = 1;
-    ++r.kept;
-  }
-  // As haltOrphans: running leaves that found no successor, in pre-order (deepest first).
-  for (std::size_t i = 0; i < olds.size(); ++i) {
-    Behavior& b = *olds[i].node;
-    if (!taken[i] && b.children().empty() && b.status() == Status::Running) b.halt(ctx);
-  }
-  for (const Move& m : moves) m.freshParent->swapChild(m.freshIndex, *m.old.parent, m.old.index);
-  r.moved = moves.size();
-  return r;
 }
 
 AdoptResult adoptUnchanged(Behavior& oldRoot, Behavior& newRoot, TickContext& ctx,

@@ -3,8 +3,6 @@
 #include <libero/program.hpp>
 
 #include <cstdint>
-#include <optional>
-
 #include <string>
 #include <vector>
 
@@ -25,12 +23,10 @@ struct AdoptResult {
 // `fresh` in pre-order, the index (pre-order) of the node of `old` it takes over, or -1.
 std::vector<std::int32_t> planAdoption(const Program& old, const Program& fresh,
                                        const std::vector<std::string>& restartKinds);
-// Applies a plan to a running instance of the planned-from program and a fresh instance of the
-// new one: a linear pass, no lookups. Nothing when the instances do not fit the plan.
-std::optional<AdoptResult> adoptPlanned(Behavior& oldRoot, Behavior& newRoot,
-                                        const std::vector<std::int32_t>& predecessor,
-                                        TickContext& ctx);
 
+// The rule applied to a running instance and a fresh instance of the new program, matched by
+// path (when no edit was prepared: reload/edit.hpp): the old leaves the new instance keeps are
+// moved into it, the caller destroys the old instance.
 AdoptResult adoptUnchanged(Behavior& oldRoot, Behavior& newRoot, TickContext& ctx,
                            const std::vector<std::string>& restartKinds = {});
 

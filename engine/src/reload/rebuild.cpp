@@ -83,12 +83,7 @@ void prepare(const ReloadJob& job, std::size_t i, const Program& program,
     p.released.reserve(2);  // the swap's old program and lineage
     const std::shared_ptr<const ProgramLineage>& before = job.lineages[i][k];
     if (plan) p.edit = prepareEdit(plan, program);
-    if (!p.edit) {  // the edit cannot be planned: match the whole new instance at the swap
-      p.root = program.instantiate();
-      p.predecessor = std::make_shared<const std::vector<std::int32_t>>(
-          planAdoption(*from, program, restartKinds));
-      continue;
-    }
+    if (!p.edit) continue;  // the swap matches the whole new instance by path
     p.fromLineage = before;
     auto same = std::find_if(edited.begin(), edited.end(),
                              [&](const auto& e) { return e.first == before.get(); });

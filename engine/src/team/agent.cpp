@@ -93,14 +93,8 @@ std::size_t Agent::reloadProgram(std::shared_ptr<const Program> program,
       return *kept;
     }
   }
-  const bool ahead = forThis && prepared->root;
-  std::unique_ptr<Behavior> fresh = ahead ? std::move(prepared->root) : program->instantiate();
-  std::size_t kept = 0;
-  if (root_) {
-    std::optional<AdoptResult> r;
-    if (ahead) r = adoptPlanned(*root_, *fresh, *prepared->predecessor, ctx);
-    kept = (r ? *r : adoptUnchanged(*root_, *fresh, ctx, restartKinds)).kept;
-  }
+  std::unique_ptr<Behavior> fresh = program->instantiate();
+  const std::size_t kept = root_ ? adoptUnchanged(*root_, *fresh, ctx, restartKinds).kept : 0;
   std::vector<std::shared_ptr<const Program>> candidates = lineage_->older;
   if (program_) candidates.push_back(std::move(program_));
   program_ = std::move(program);

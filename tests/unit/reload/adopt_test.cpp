@@ -3,6 +3,7 @@
 #include <libero/agent.hpp>
 
 #include "reload/adopt.hpp"
+#include "reload/edit.hpp"
 #include "support/fixtures.hpp"
 
 #include <catch2/catch.hpp>
@@ -122,9 +123,22 @@ TEST_CASE("reload: a leaf moved under an arbitrator or a reactive parent keeps t
   CHECK(f.journal.str() == "check:C run:B check:C halt:B");
 }
 
+// The swap the reloader's worker prepares: an edit of `agent`'s instance of `from`.
+PreparedInstance editAhead(const Agent& agent, const std::shared_ptr<const Program>& from,
+                           const std::shared_ptr<const Program>& next) {
+  PreparedInstance prepared;
+  auto plan = planEdit(*from, *next, {});
+  REQUIRE(plan);
+  prepared.from = from.get();
+  prepared.edit = prepareEdit(plan, *next);
+  prepared.fromLineage = agent.lineage();
+  prepared.lineage = editedLineage(*plan, from, *agent.lineage());
+  return prepared;
+}
+
 TEST_CASE(
-    "reload: a swap prepared ahead (plan and instance) keeps the same state as one made at the "
-    "swap",
+    "reload: a swap prepared ahead (an edit of the instance) keeps the same state as one made at "
+    "the swap",
     "[reload]") {
   const char* edited = R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
   <Sequence><Act name="A"/><Act name="B"/><Act name="C"/></Sequence></BehaviorTree></root>)";
@@ -134,18 +148,13 @@ TEST_CASE(
     Started run;
     Fixture& f = run.f;
     Agent& agent = run.agent;
-    auto before = run.before;
     auto next = build(f, edited);
-    PreparedInstance prepared;
-    prepared.root = next->instantiate();
-    prepared.predecessor =
-        std::make_shared<const std::vector<std::int32_t>>(planAdoption(*before, *next, {}));
-    prepared.from = before.get();
-    CHECK((*prepared.predecessor)[0] == 0);  // the root, the Sequence, A and B match; C is new
-    CHECK(prepared.predecessor->back() == -1);
+    PreparedInstance prepared = editAhead(agent, run.before, next);
+    CHECK(prepared.edit->plan->source[0] == 0);       // the root stays; A and B are grafted
+    CHECK(prepared.edit->plan->source.back() == -1);  // C is new
     f.journal.events.clear();
     kept[ahead] = agent.reloadProgram(next, {}, ahead ? &prepared : nullptr);
-    CHECK((prepared.root == nullptr) == (ahead == 1));  // used only when asked to
+    CHECK((prepared.edit->subtrees.front() == nullptr) == (ahead == 1));  // used only when asked to
     agent.tick(0.1, nullptr);
     f.script("B", {Status::Success});
     agent.tick(0.2, nullptr);
@@ -157,24 +166,20 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "reload: a plan made for another program is not applied; the swap matches by path instead",
+    "reload: an edit made for another program is not applied; the swap matches by path instead",
     "[reload]") {
   Started run;
   Fixture& f = run.f;
   Agent& agent = run.agent;
-  auto before = run.before;
   auto other = build(
       f,
       R"(<root main_tree_to_execute="M"><BehaviorTree ID="M"><Act name="B"/></BehaviorTree></root>)");
   auto next = build(f, kBefore);
-  // Planned from `other`: the agent runs `before`, so the plan must not be used.
-  PreparedInstance prepared;
-  prepared.root = next->instantiate();
-  prepared.predecessor =
-      std::make_shared<const std::vector<std::int32_t>>(planAdoption(*other, *next, {}));
-  prepared.from = other.get();
+  // Planned from `other`: the agent runs `before`, so the edit must not be used.
+  PreparedInstance prepared = editAhead(agent, other, next);
   f.journal.events.clear();
   CHECK(agent.reloadProgram(next, {}, &prepared) >= 3);
+  CHECK(prepared.edit->subtrees.front() != nullptr);
   agent.tick(0.1, nullptr);
   CHECK(f.journal.str() == "run:B");
 }
