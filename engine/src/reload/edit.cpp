@@ -74,12 +74,6 @@ class Planner {
   }
 
  private:
-  std::uint32_t child(const std::vector<ShapeNode>& s, std::uint32_t i, std::uint32_t k) const {
-    std::uint32_t c = i + 1;
-    while (k-- > 0) c += s[c].size;
-    return c;
-  }
-
   EditPlan::OldRef ref(std::uint32_t i) {
     EditPlan::OldRef r{i, static_cast<std::uint32_t>(plan_.steps.size()), 0};
     for (std::int32_t at = static_cast<std::int32_t>(i); o_[at].parent >= 0; at = o_[at].parent) {
@@ -117,8 +111,8 @@ class Planner {
     taken_[i] = kInPlace;
     plan_.source[j] = static_cast<std::int32_t>(i);
     ++plan_.kept;
-    for (std::uint32_t k = 0; k < n_[j].children; ++k) {
-      const std::uint32_t cj = child(n_, j, k), ci = child(o_, i, k);
+    for (std::uint32_t k = 0, cj = j + 1, ci = i + 1; k < n_[j].children;
+         ++k, cj += n_[cj].size, ci += o_[ci].size) {
       if (pred_[cj] == static_cast<std::int32_t>(ci) && keepable(cj)) {
         inPlace(cj, ci);
       } else {
@@ -136,8 +130,7 @@ class Planner {
     if (p >= 0) plan_.adopts.push_back({j, ref(static_cast<std::uint32_t>(p))});
     if (p >= 0) taken_[static_cast<std::size_t>(p)] = kAdopted;  // halted at the swap if it fails
     scope = scope || (p < 0 && to_.defines(n_[j].object->info().id));
-    for (std::uint32_t k = 0; k < n_[j].children; ++k) {
-      const std::uint32_t cj = child(n_, j, k);
+    for (std::uint32_t k = 0, cj = j + 1; k < n_[j].children; ++k, cj += n_[cj].size) {
       const std::int32_t q = pred_[cj];
       const bool leaf =
           q >= 0 && n_[cj].children == 0 && o_[static_cast<std::size_t>(q)].children == 0;
@@ -168,10 +161,9 @@ Behavior* resolve(Behavior& root, const EditPlan& plan, const EditPlan::OldRef& 
     if (k >= at->children().size() || !at->children()[k]) return nullptr;
     at = at->children()[k].get();
   }
-  if (drop == 0) {
-    const NodeInfo& want = *from.nodes()[r.node];
-    if (at->info().path != want.path || at->info().fingerprint != want.fingerprint) return nullptr;
-  }
+  // The agent checked that its instance is the one the plan was made for (same program, same
+  // lineage); this is only a guard against a broken plan, so it is cheap: no path comparison.
+  if (drop == 0 && at->info().fingerprint != from.nodes()[r.node]->fingerprint) return nullptr;
   return at;
 }
 
@@ -187,6 +179,7 @@ std::shared_ptr<const EditPlan> planEdit(const Program& from, const Program& to,
   auto plan = std::make_shared<EditPlan>();
   plan->oldNodes = olds.size();
   plan->newNodes = news.size();
+  plan->to = &to;
   Planner planner(olds, news, to, planAdoption(from, to, restartKinds), *plan);
   planner.run();
   return planner.valid() ? plan : nullptr;

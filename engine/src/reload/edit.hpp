@@ -21,7 +21,7 @@ namespace libero {
 // edited the same way). Old nodes are named by their child indices from the root.
 struct EditPlan {
   struct OldRef {
-    std::uint32_t node = 0;   // pre-order index in `from` (checked at the swap: same path)
+    std::uint32_t node = 0;   // pre-order index in `from` (checked at the swap: same fingerprint)
     std::uint32_t begin = 0;  // its child indices from the root: steps[begin, begin + length)
     std::uint32_t length = 0;
   };
@@ -51,6 +51,7 @@ struct EditPlan {
   std::vector<std::int32_t> source;
   std::size_t kept = 0;  // new nodes that are old objects
   std::size_t oldNodes = 0, newNodes = 0;
+  const Program* to = nullptr;  // the program the edited instance runs
 };
 
 // Null when the instances of the programs do not have the pre-order their node tables say.
@@ -84,7 +85,7 @@ std::shared_ptr<const ProgramLineage> editedLineage(const EditPlan& plan,
 
 // Applies a prepared edit to `root`, an instance of `from`, and returns the number of nodes
 // whose state was carried over. Checks first that every old node the plan names is where it
-// says (same path and fingerprint); nothing changes when one is not. The old nodes it replaced
+// says (same fingerprint); nothing changes when one is not. The old nodes it replaced
 // are destroyed; the fresh ones it did not use stay in edit.unused.
 std::optional<std::size_t> applyEdit(std::unique_ptr<Behavior>& root, InstanceEdit& edit,
                                      const Program& from, TickContext& ctx);

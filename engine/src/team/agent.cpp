@@ -82,8 +82,10 @@ std::size_t Agent::reloadProgram(std::shared_ptr<const Program> program,
   blackboard_.sync();
   values_.resize(params_);
   TickContext ctx = context(lastTime_, nullptr, nullptr);
-  const bool forThis = root_ && prepared && prepared->from == program_.get();
-  if (forThis && prepared->edit && prepared->fromLineage == lineage_) {
+  const bool fits = root_ && prepared && prepared->from == program_.get() && prepared->edit &&
+                    prepared->edit->plan->to == program.get() && prepared->lineage &&
+                    prepared->fromLineage == lineage_;
+  if (fits) {
     if (std::optional<std::size_t> kept = applyEdit(root_, *prepared->edit, *program_, ctx)) {
       // The old program and lineage may be the last references to programs: released with the
       // prepared instance, off the loop thread.
