@@ -3,43 +3,12 @@
 #include <libero/agent.hpp>
 
 #include "reload/adopt.hpp"
-#include "reload/edit.hpp"
-#include "support/fixtures.hpp"
+#include "reload_agent.hpp"
 
 #include <catch2/catch.hpp>
 
 using namespace libero;
 using namespace libero::test;
-
-namespace {
-
-std::shared_ptr<const Program> build(Fixture& f, const std::string& xml) {
-  Diagnostics diag;
-  Document doc = readXml(xml, "reload.xml", diag);
-  auto p = buildProgram(f.registry, f.schema, f.params, {doc}, "", diag);
-  INFO(diag.str());
-  REQUIRE(p);
-  return p;
-}
-
-const char* kBefore = R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
-  <Sequence><Act name="A"/><Act name="B"/></Sequence></BehaviorTree></root>)";
-
-// An agent that ran kBefore once: A succeeded, B is running.
-struct Started {
-  Fixture f;
-  Agent agent{f.schema, f.params, 1};
-  std::shared_ptr<const Program> before;
-  Started() {
-    f.script("A", {Status::Success});
-    f.script("B", {Status::Running});
-    before = build(f, kBefore);
-    agent.setProgram(before);
-    agent.tick(0.0, nullptr);
-  }
-};
-
-}  // namespace
 
 TEST_CASE("reload: a running unchanged skill keeps running; onStart is not called again",
           "[reload]") {
@@ -121,19 +90,6 @@ TEST_CASE("reload: a leaf moved under an arbitrator or a reactive parent keeps t
   f.script("C", {Status::Failure});
   agent.tick(0.2, nullptr);
   CHECK(f.journal.str() == "check:C run:B check:C halt:B");
-}
-
-// The swap the reloader's worker prepares: an edit of `agent`'s instance of `from`.
-PreparedInstance editAhead(const Agent& agent, const std::shared_ptr<const Program>& from,
-                           const std::shared_ptr<const Program>& next) {
-  PreparedInstance prepared;
-  auto plan = planEdit(*from, *next, {});
-  REQUIRE(plan);
-  prepared.from = from.get();
-  prepared.edit = prepareEdit(plan, *next);
-  prepared.fromLineage = agent.lineage();
-  prepared.lineage = editedLineage(*plan, from, *agent.lineage());
-  return prepared;
 }
 
 TEST_CASE(

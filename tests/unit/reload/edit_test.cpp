@@ -3,8 +3,7 @@
 // state, and the matching rule's outcome is the one a full match at the swap gives.
 #include <libero/agent.hpp>
 
-#include "reload/edit.hpp"
-#include "support/fixtures.hpp"
+#include "reload_agent.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -14,15 +13,6 @@ using namespace libero;
 using namespace libero::test;
 
 namespace {
-
-std::shared_ptr<const Program> build(Fixture& f, const std::string& xml) {
-  Diagnostics diag;
-  Document doc = readXml(xml, "edit.xml", diag);
-  auto p = buildProgram(f.registry, f.schema, f.params, {doc}, "", diag);
-  INFO(diag.str());
-  REQUIRE(p);
-  return p;
-}
 
 // `groups` sequences of four skills under a ReactiveSequence (all tick every cycle), then the
 // running skill `E` whose `value` is `edit`; `extra` goes into the first sequence.
@@ -39,18 +29,18 @@ std::string big(int groups, int edit, const std::string& extra = {}) {
   return x.str();
 }
 
-// The swap the reloader's worker prepares for this agent's running instance.
-PreparedInstance ahead(const Agent& agent, const std::shared_ptr<const Program>& next) {
-  PreparedInstance p;
-  p.from = agent.program().get();
-  auto plan = planEdit(*agent.program(), *next, {});
-  REQUIRE(plan);
-  p.edit = prepareEdit(plan, *next);
-  REQUIRE(p.edit);
-  p.fromLineage = agent.lineage();
-  p.lineage = editedLineage(*plan, agent.program(), *agent.lineage());
-  return p;
-}
+// An agent that ticked big(groups, 0) once: E is running.
+struct RunningBig {
+  Fixture f;
+  Agent agent{f.schema, f.params, 1};
+  std::shared_ptr<const Program> program;
+  explicit RunningBig(int groups) {
+    f.script("E", {Status::Running});
+    program = build(f, big(groups, 0));
+    agent.setProgram(program);
+    agent.tick(0.0, nullptr);
+  }
+};
 
 struct Node {
   const Behavior* object;
@@ -69,17 +59,15 @@ std::vector<Node> nodes(Agent& agent) {
 
 TEST_CASE("reload: editing one node of a big tree keeps every other node's object and state",
           "[reload]") {
-  Fixture f;
-  f.script("E", {Status::Running});
-  Agent agent(f.schema, f.params, 1);
-  agent.setProgram(build(f, big(30, 0)));
-  agent.tick(0.0, nullptr);
+  RunningBig run(30);
+  Fixture& f = run.f;
+  Agent& agent = run.agent;
   agent.tick(0.1, nullptr);
   const std::vector<Node> before = nodes(agent);
   REQUIRE(before.size() == 2 + 30 * 5 + 1);  // the tree M, the ReactiveSequence, ..., E
 
   auto next = build(f, big(30, 1));
-  PreparedInstance prepared = ahead(agent, next);
+  PreparedInstance prepared = editAhead(agent, agent.program(), next);
   CHECK(prepared.edit->plan->replaces.size() == 1);  // E, and nothing else
   f.journal.events.clear();
   const std::size_t kept = agent.reloadProgram(next, {}, &prepared);
@@ -106,17 +94,13 @@ TEST_CASE("reload: editing one node of a big tree keeps every other node's objec
 }
 
 TEST_CASE("reload: an edited running node restarts; its onHalted runs", "[reload]") {
-  Fixture f;
-  f.script("A", {Status::Success});
-  f.script("B", {Status::Running});
-  Agent agent(f.schema, f.params, 1);
-  agent.setProgram(build(f, R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
-  <Sequence><Act name="A"/><Act name="B"/></Sequence></BehaviorTree></root>)"));
-  agent.tick(0.0, nullptr);
+  Started run;
+  Fixture& f = run.f;
+  Agent& agent = run.agent;
   const Behavior* a = agent.root()->children()[0]->children()[0].get();
   auto next = build(f, R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
   <Sequence><Act name="A"/><Act name="B" value="7"/></Sequence></BehaviorTree></root>)");
-  PreparedInstance prepared = ahead(agent, next);
+  PreparedInstance prepared = editAhead(agent, agent.program(), next);
   f.journal.events.clear();
   agent.reloadProgram(next, {}, &prepared);
   CHECK(f.journal.str() == "halt:B");
@@ -127,20 +111,16 @@ TEST_CASE("reload: an edited running node restarts; its onHalted runs", "[reload
 }
 
 TEST_CASE("reload: a node added to a Sequence keeps its siblings' objects and state", "[reload]") {
-  Fixture f;
-  f.script("A", {Status::Success});
-  f.script("B", {Status::Running});
-  Agent agent(f.schema, f.params, 1);
-  agent.setProgram(build(f, R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
-  <Sequence><Act name="A"/><Act name="B"/></Sequence></BehaviorTree></root>)"));
-  agent.tick(0.0, nullptr);
+  Started run;
+  Fixture& f = run.f;
+  Agent& agent = run.agent;
   const Behavior* sequence = agent.root()->children()[0].get();
   const Behavior* b = sequence->children()[1].get();
   // The Sequence's own definition changes (its children are part of it): it is a fresh object
   // (its control state restarts); A and B are matched on their own and grafted into it.
   auto next = build(f, R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
   <Sequence><Act name="A"/><Act name="B"/><Act name="C"/></Sequence></BehaviorTree></root>)");
-  PreparedInstance prepared = ahead(agent, next);
+  PreparedInstance prepared = editAhead(agent, agent.program(), next);
   CHECK(prepared.edit->plan->grafts.size() == 2);
   f.journal.events.clear();
   agent.reloadProgram(next, {}, &prepared);
@@ -156,17 +136,15 @@ TEST_CASE("reload: a node added to a Sequence keeps its siblings' objects and st
 }
 
 TEST_CASE("reload: two edits in a row edit the instance the first one left", "[reload]") {
-  Fixture f;
-  f.script("E", {Status::Running});
-  Agent agent(f.schema, f.params, 1);
-  agent.setProgram(build(f, big(5, 0)));
-  agent.tick(0.0, nullptr);
+  RunningBig run(5);
+  Fixture& f = run.f;
+  Agent& agent = run.agent;
   const std::vector<Node> start = nodes(agent);
   std::weak_ptr<const Program> first;
   {
     auto next = build(f, big(5, 1));
     first = next;
-    PreparedInstance prepared = ahead(agent, next);
+    PreparedInstance prepared = editAhead(agent, agent.program(), next);
     agent.reloadProgram(next, {}, &prepared);
   }
   agent.tick(0.1, nullptr);
@@ -174,7 +152,7 @@ TEST_CASE("reload: two edits in a row edit the instance the first one left", "[r
   // fresh s0; E (made by the first edit's program) stays.
   auto next = build(f, big(5, 1, R"(<Check name="added"/>)"));
   const Behavior* e = agent.root()->children()[0]->children().back().get();
-  PreparedInstance prepared = ahead(agent, next);
+  PreparedInstance prepared = editAhead(agent, agent.program(), next);
   CHECK(prepared.edit->plan->replaces.size() == 1);
   f.journal.events.clear();
   agent.reloadProgram(next, {}, &prepared);
@@ -197,15 +175,13 @@ TEST_CASE("reload: two edits in a row edit the instance the first one left", "[r
 }
 
 TEST_CASE("reload: a program is released once no node it made is left", "[reload]") {
-  Fixture f;
-  f.script("E", {Status::Running});
-  Agent agent(f.schema, f.params, 1);
-  agent.setProgram(build(f, big(3, 0)));
-  agent.tick(0.0, nullptr);
+  RunningBig run(3);
+  Fixture& f = run.f;
+  Agent& agent = run.agent;
   std::weak_ptr<const Program> madeE;
   for (int edit = 1; edit <= 3; ++edit) {
     auto next = build(f, big(3, edit));
-    PreparedInstance prepared = ahead(agent, next);
+    PreparedInstance prepared = editAhead(agent, agent.program(), next);
     agent.reloadProgram(next, {}, &prepared);
     CHECK(agent.retainedPrograms() == 1);  // the first program (all but E); E is the current's
     // The program that made the previous E is only held by what the swap let go of.
@@ -219,14 +195,12 @@ TEST_CASE("reload: a program is released once no node it made is left", "[reload
 
 TEST_CASE("reload: an edit prepared for another instance is not applied; the swap matches anew",
           "[reload]") {
-  Fixture f;
-  f.script("E", {Status::Running});
-  Agent agent(f.schema, f.params, 1);
-  auto program = build(f, big(2, 0));
-  agent.setProgram(program);
-  agent.tick(0.0, nullptr);
+  RunningBig run(2);
+  Fixture& f = run.f;
+  Agent& agent = run.agent;
+  auto program = run.program;
   auto next = build(f, big(2, 1));
-  PreparedInstance prepared = ahead(agent, next);
+  PreparedInstance prepared = editAhead(agent, agent.program(), next);
   agent.setProgram(program);  // a role swap between the request and the swap: a new instance
   agent.tick(0.1, nullptr);
   const Behavior* c = agent.root()->children()[0]->children()[0]->children()[0].get();
@@ -279,7 +253,7 @@ TEST_CASE("reload: a state machine is always a fresh object; its unchanged actio
   const Behavior* go = option->children()[0].get();
   // The transition is part of the definition, not of the call site's fingerprint.
   auto next = machine(R"(<Transition><Goto state="stop" if="state_time >= 0.15"/></Transition>)");
-  PreparedInstance prepared = ahead(agent, next);
+  PreparedInstance prepared = editAhead(agent, agent.program(), next);
   f.journal.events.clear();
   agent.reloadProgram(next, {}, &prepared);
   const Behavior* now = agent.root()->children()[0]->children()[0].get();
