@@ -152,18 +152,22 @@ class Planner {
   std::vector<char> taken_;  // per old node: 0, or what became of it
 };
 
-// The old node a reference names, when it is there; null otherwise.
+// The old node a reference names, when it is there (and its parent into `parent`); null
+// otherwise.
 Behavior* resolve(Behavior& root, const EditPlan& plan, const EditPlan::OldRef& r,
-                  const Program& from, std::size_t drop = 0) {
+                  const Program& from, Behavior** parent = nullptr) {
   Behavior* at = &root;
-  for (std::uint32_t s = 0; s + drop < r.length; ++s) {
+  Behavior* above = nullptr;
+  for (std::uint32_t s = 0; s < r.length; ++s) {
     const std::uint32_t k = plan.steps[r.begin + s];
     if (k >= at->children().size() || !at->children()[k]) return nullptr;
+    above = at;
     at = at->children()[k].get();
   }
   // The agent checked that its instance is the one the plan was made for (same program, same
   // lineage); this is only a guard against a broken plan, so it is cheap: no path comparison.
-  if (drop == 0 && at->info().fingerprint != from.nodes()[r.node]->fingerprint) return nullptr;
+  if (at->info().fingerprint != from.nodes()[r.node]->fingerprint) return nullptr;
+  if (parent) *parent = above;
   return at;
 }
 
@@ -243,8 +247,8 @@ std::optional<std::size_t> applyEdit(std::unique_ptr<Behavior>& root, InstanceEd
   e.adoptFrom.clear();
   e.orphans.clear();
   auto spot = [&](const EditPlan::OldRef& r, std::vector<InstanceEdit::Spot>& out) {
-    if (!resolve(*root, plan, r, from)) return false;
-    Behavior* parent = r.length ? resolve(*root, plan, r, from, 1) : nullptr;
+    Behavior* parent = nullptr;
+    if (!resolve(*root, plan, r, from, &parent)) return false;
     out.push_back({parent, r.length ? plan.steps[r.begin + r.length - 1] : 0});
     return true;
   };
