@@ -32,9 +32,10 @@ struct PreparedInstance {
   const Program* from = nullptr;
   std::shared_ptr<InstanceEdit> edit;
   std::shared_ptr<const ProgramLineage> fromLineage, lineage;  // before and after the edit
-  // What the swap let go of that may hold the last reference to a program: released off the
+  // What the swap let go of, which may hold the last reference to a program: released off the
   // loop thread, with the reload's result (as the fresh nodes the edit did not use).
-  std::vector<std::shared_ptr<const void>> released;
+  std::shared_ptr<const Program> oldProgram;
+  std::shared_ptr<const ProgramLineage> oldLineage;
 };
 
 // One robot's runtime: its blackboard, composed parameters, motion command, random source and

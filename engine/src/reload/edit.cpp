@@ -3,6 +3,7 @@
 #include "reload/adopt.hpp"
 
 #include <algorithm>
+#include <span>
 
 namespace libero {
 
@@ -186,6 +187,17 @@ std::shared_ptr<const EditPlan> planEdit(const Program& from, const Program& to,
   plan->to = &to;
   Planner planner(olds, news, to, planAdoption(from, to, restartKinds), *plan);
   planner.run();
+  const std::size_t grafts = plan->grafts.size();
+  auto address = [&](std::uint32_t op) {
+    const EditPlan::OldRef& r = op < grafts ? plan->grafts[op].old : plan->replaces[op - grafts].at;
+    return std::span<const std::uint32_t>(plan->steps).subspan(r.begin, r.length);
+  };
+  plan->order.resize(grafts + plan->replaces.size());
+  for (std::uint32_t k = 0; k < plan->order.size(); ++k) plan->order[k] = k;
+  std::sort(plan->order.begin(), plan->order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const auto x = address(a), y = address(b);
+    return std::lexicographical_compare(y.begin(), y.end(), x.begin(), x.end());
+  });
   return planner.valid() ? plan : nullptr;
 }
 
@@ -203,12 +215,7 @@ std::shared_ptr<InstanceEdit> prepareEdit(std::shared_ptr<const EditPlan> plan, 
         at.parent < 0 ? std::move(root)
                       : news[static_cast<std::size_t>(at.parent)].object->releaseChild(at.index));
   }
-  edit->replaceAt.reserve(plan->replaces.size());
-  edit->displaced.reserve(plan->replaces.size());
-  edit->graftFrom.reserve(plan->grafts.size());
   edit->unused.reserve(plan->grafts.size());
-  edit->adoptFrom.reserve(plan->adopts.size());
-  edit->orphans.reserve(plan->orphans.size());
   edit->plan = std::move(plan);
   return edit;  // what is left of `root` (fresh nodes the edit does not use) goes here
 }
@@ -241,52 +248,51 @@ std::optional<std::size_t> applyEdit(std::unique_ptr<Behavior>& root, InstanceEd
   const EditPlan& plan = *e.plan;
   if (!root || e.subtrees.size() != plan.replaces.size() || from.nodes().size() != plan.oldNodes)
     return std::nullopt;
-  // Every old node named, found before anything changes: all or nothing.
-  e.replaceAt.clear();
-  e.graftFrom.clear();
-  e.adoptFrom.clear();
-  e.orphans.clear();
-  auto spot = [&](const EditPlan::OldRef& r, std::vector<InstanceEdit::Spot>& out) {
-    Behavior* parent = nullptr;
-    if (!resolve(*root, plan, r, from, &parent)) return false;
-    out.push_back({parent, r.length ? plan.steps[r.begin + r.length - 1] : 0});
-    return true;
-  };
-  auto node = [&](const EditPlan::OldRef& r, std::vector<Behavior*>& out) {
-    out.push_back(resolve(*root, plan, r, from));
-    return out.back() != nullptr;
-  };
+  // Every old node named is found before anything changes: all or nothing. The walks are over
+  // the running instance, which the loop thread has in its cache: they are made again below
+  // rather than stored.
+  auto found = [&](const EditPlan::OldRef& r) { return resolve(*root, plan, r, from) != nullptr; };
   for (const auto& r : plan.replaces)
-    if (!spot(r.at, e.replaceAt)) return std::nullopt;
+    if (!found(r.at)) return std::nullopt;
   for (const auto& g : plan.grafts)
-    if (!g.old.length || !spot(g.old, e.graftFrom)) return std::nullopt;
+    if (!g.old.length || !found(g.old)) return std::nullopt;
   for (const auto& a : plan.adopts)
-    if (!node(a.old, e.adoptFrom)) return std::nullopt;
+    if (!found(a.old)) return std::nullopt;
   for (const auto& r : plan.orphans)
-    if (!node(r, e.orphans)) return std::nullopt;
+    if (!found(r)) return std::nullopt;
 
   std::size_t kept = plan.kept;
-  for (std::size_t k = 0; k < e.adoptFrom.size(); ++k) {
-    Behavior& prev = *e.adoptFrom[k];
+  for (std::size_t k = 0; k < plan.adopts.size(); ++k) {
+    Behavior& prev = *resolve(*root, plan, plan.adopts[k].old, from);
     if (e.adopters[k]->adoptState(prev))
       ++kept;
     else if (prev.children().empty() && prev.status() == Status::Running)
       prev.halt(ctx);
   }
   // As the matching rule: running leaves that found no successor, in pre-order.
-  for (Behavior* b : e.orphans)
-    if (b->status() == Status::Running) b->halt(ctx);
-  for (std::size_t k = 0; k < plan.grafts.size(); ++k) {
-    std::unique_ptr<Behavior> old = e.graftFrom[k].parent->releaseChild(e.graftFrom[k].index);
-    e.unused.push_back(e.graftParents[k]->replaceChild(plan.grafts[k].index, std::move(old)));
+  for (const auto& r : plan.orphans) {
+    Behavior& b = *resolve(*root, plan, r, from);
+    if (b.status() == Status::Running) b.halt(ctx);
   }
-  for (std::size_t k = 0; k < plan.replaces.size(); ++k) {
-    std::unique_ptr<Behavior>& fresh = e.subtrees[k];
-    const InstanceEdit::Spot& at = e.replaceAt[k];
-    e.displaced.push_back(at.parent ? at.parent->replaceChild(at.index, std::move(fresh))
-                                    : std::exchange(root, std::move(fresh)));
+  for (std::uint32_t op : plan.order) {
+    const bool graft = op < plan.grafts.size();
+    const EditPlan::OldRef& r =
+        graft ? plan.grafts[op].old : plan.replaces[op - plan.grafts.size()].at;
+    Behavior* parent = nullptr;
+    resolve(*root, plan, r, from, &parent);
+    const std::uint32_t index = r.length ? plan.steps[r.begin + r.length - 1] : 0;
+    if (graft) {  // the old node goes into a fresh one (its old parent is replaced)
+      std::unique_ptr<Behavior> old = parent->releaseChild(index);
+      e.unused.push_back(e.graftParents[op]->replaceChild(plan.grafts[op].index, std::move(old)));
+      continue;
+    }
+    // A fresh subtree takes an old node's place; the old node ticked: destroyed here.
+    std::unique_ptr<Behavior>& fresh = e.subtrees[op - plan.grafts.size()];
+    if (!parent)
+      root = std::move(fresh);
+    else
+      parent->replaceChild(index, std::move(fresh)).reset();
   }
-  e.displaced.clear();  // they ticked: destroyed here, on the loop thread
   return kept;
 }
 

@@ -46,6 +46,10 @@ struct EditPlan {
   std::vector<Graft> grafts;
   std::vector<Adopt> adopts;
   std::vector<OldRef> orphans;  // old leaves no new node keeps: halted if running (pre-order)
+  // The grafts (k) and replacements (grafts.size() + k) in the order the swap makes them: by
+  // the old node's child indices, last first, so that whatever is done inside an old subtree is
+  // done before the subtree itself moves and its old child indices stop leading to it.
+  std::vector<std::uint32_t> order;
   // For every node of the new program (pre-order): the old node whose object stands for it,
   // or -1 (a fresh object). Gives the lineage of the edited instance.
   std::vector<std::int32_t> source;
@@ -66,15 +70,9 @@ struct InstanceEdit {
   std::vector<std::unique_ptr<Behavior>> subtrees;  // one per plan->replaces
   std::vector<Behavior*> graftParents;              // one per plan->grafts
   std::vector<Behavior*> adopters;                  // one per plan->adopts
-  // Room the swap fills, reserved here so that it allocates nothing on the loop thread.
-  struct Spot {
-    Behavior* parent;
-    std::uint32_t index;
-  };
-  std::vector<Spot> replaceAt, graftFrom;
-  std::vector<Behavior*> adoptFrom, orphans;
-  std::vector<std::unique_ptr<Behavior>> displaced;  // old nodes that ticked: destroyed by the swap
-  std::vector<std::unique_ptr<Behavior>> unused;     // fresh nodes the grafts put out: never ticked
+  // The fresh nodes the grafts put out, never ticked (room reserved here: the swap allocates
+  // nothing).
+  std::vector<std::unique_ptr<Behavior>> unused;
 };
 std::shared_ptr<InstanceEdit> prepareEdit(std::shared_ptr<const EditPlan> plan, const Program& to);
 
@@ -85,8 +83,8 @@ std::shared_ptr<const ProgramLineage> editedLineage(const EditPlan& plan,
 
 // Applies a prepared edit to `root`, an instance of `from`, and returns the number of nodes
 // whose state was carried over. Checks first that every old node the plan names is where it
-// says (same fingerprint); nothing changes when one is not. The old nodes it replaced
-// are destroyed; the fresh ones it did not use stay in edit.unused.
+// says (same fingerprint); nothing changes when one is not. The old nodes it replaced are
+// destroyed; the fresh ones it did not use stay in edit.unused.
 std::optional<std::size_t> applyEdit(std::unique_ptr<Behavior>& root, InstanceEdit& edit,
                                      const Program& from, TickContext& ctx);
 

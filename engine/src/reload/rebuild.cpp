@@ -80,7 +80,6 @@ void prepare(const ReloadJob& job, std::size_t i, const Program& program,
   for (std::size_t k = 0; k < job.players[i]; ++k) {
     PreparedInstance& p = out.emplace_back();
     p.from = from.get();
-    p.released.reserve(2);  // the swap's old program and lineage
     const std::shared_ptr<const ProgramLineage>& before = job.lineages[i][k];
     if (plan) p.edit = prepareEdit(plan, program);
     if (!p.edit) continue;  // the swap matches the whole new instance by path

@@ -60,10 +60,10 @@ struct ReloadResult {
   std::vector<std::string> restartKinds;      // Lua skills whose code changed: instances restart
   double buildSeconds = 0;
   std::chrono::steady_clock::time_point seen;
-  std::unique_ptr<ReloadJob> job;  // released with the result, on the loop thread
+  std::unique_ptr<ReloadJob> job;  // released with the result
 };
 
-// Always a result, to be released on the loop thread.
+// Always a result. Once applied, the worker releases it (docs/reload.md, "Threads").
 std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job);
 
 // The files and node kinds of a program, for watching and for mapping Lua skill edits to roles.

@@ -6,7 +6,7 @@
 #include "script/lua_skill_module.hpp"
 
 #include <algorithm>
-#include <cstdio>
+#include <charconv>
 #include <sstream>
 #include <string_view>
 
@@ -73,7 +73,7 @@ void Reloader::run() {
     lock.lock();
     std::unique_ptr<ReloadResult> result;
     if (!job->all && job->changed.empty()) {
-      result = std::make_unique<ReloadResult>();  // released on the loop thread, like any job
+      result = std::make_unique<ReloadResult>();  // released by the worker, like any job
       result->nothing = true;
       result->job = std::move(job);
     } else {
@@ -203,10 +203,12 @@ bool Reloader::apply(std::ostream& log, std::string* message) {
   stats_.lastSwapSeconds = std::chrono::duration<double>(end - start).count();
   stats_.lastLatencySeconds = std::chrono::duration<double>(end - r->seen).count();
   // Still the swap's cycle: formatted into room the worker reserved, written at once.
-  char latency[32];
-  const int n =
-      std::snprintf(latency, sizeof latency, " in %.3f ms", stats_.lastLatencySeconds * 1000);
-  const std::string_view in(latency, std::clamp<std::size_t>(n, 0, sizeof latency - 1));
+  char latency[32] = " in ";
+  char* last = std::to_chars(latency + 4, latency + sizeof latency - 3,
+                             stats_.lastLatencySeconds * 1000, std::chars_format::fixed, 3)
+                   .ptr;
+  last = std::copy_n(" ms", 3, last);
+  const std::string_view in(latency, static_cast<std::size_t>(last - latency));
   r->line.append(in).push_back('\n');
   log.write(r->line.data(), static_cast<std::streamsize>(r->line.size()));
   if (message) *message = r->message + std::string(in);

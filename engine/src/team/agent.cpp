@@ -9,7 +9,11 @@
 namespace libero {
 
 Agent::Agent(BlackboardSchema& schema, ParamTable& params, std::uint64_t seed)
-    : schema_(schema), params_(params), world_(declareWorldKeys(schema)), blackboard_(schema), values_(params),
+    : schema_(schema),
+      params_(params),
+      world_(declareWorldKeys(schema)),
+      blackboard_(schema),
+      values_(params),
       rng_(seed) {}
 
 TickContext Agent::context(double time, const WorldModel* world, TraceSink* trace) {
@@ -38,7 +42,8 @@ void Agent::setProgram(std::shared_ptr<const Program> program) {
   blackboard_.resetScope(Scope::Subtree);
   values_.resize(params_);
   program_ = std::move(program);
-  lineage_ = std::make_shared<const ProgramLineage>();  // a new object: prepared edits no longer fit
+  lineage_ =
+      std::make_shared<const ProgramLineage>();  // a new object: prepared edits no longer fit
   root_ = program_ ? program_->instantiate() : nullptr;
 }
 
@@ -47,8 +52,9 @@ namespace {
 // The lineage of an instance matched at the swap (no prepared edit): each node's program is
 // found by its NodeInfo, among the current program and the ones the old instance was made by.
 // A linear pass over the instance; only for the fallback.
-std::shared_ptr<const ProgramLineage> lineageOf(const Behavior& root, const Program& current,
-                                                std::vector<std::shared_ptr<const Program>> candidates) {
+std::shared_ptr<const ProgramLineage> lineageOf(
+    const Behavior& root, const Program& current,
+    std::vector<std::shared_ptr<const Program>> candidates) {
   auto owns = [](const Program& p, const NodeInfo& n) {
     return n.index < p.nodes().size() && p.nodes()[n.index] == &n;
   };
@@ -78,7 +84,8 @@ std::shared_ptr<const ProgramLineage> lineageOf(const Behavior& root, const Prog
 }  // namespace
 
 std::size_t Agent::reloadProgram(std::shared_ptr<const Program> program,
-                                  const std::vector<std::string>& restartKinds, PreparedInstance* prepared) {
+                                 const std::vector<std::string>& restartKinds,
+                                 PreparedInstance* prepared) {
   blackboard_.sync();
   values_.resize(params_);
   TickContext ctx = context(lastTime_, nullptr, nullptr);
@@ -89,8 +96,8 @@ std::size_t Agent::reloadProgram(std::shared_ptr<const Program> program,
     if (std::optional<std::size_t> kept = applyEdit(root_, *prepared->edit, *program_, ctx)) {
       // The old program and lineage may be the last references to programs: released with the
       // prepared instance, off the loop thread.
-      prepared->released.push_back(std::move(program_));
-      prepared->released.push_back(std::exchange(lineage_, prepared->lineage));
+      prepared->oldProgram = std::move(program_);
+      prepared->oldLineage = std::exchange(lineage_, prepared->lineage);
       program_ = std::move(program);
       return *kept;
     }

@@ -265,3 +265,44 @@ TEST_CASE("reload: a state machine is always a fresh object; its unchanged actio
   agent.tick(0.2, nullptr);  // the new transition fires
   CHECK(f.journal.str() == "run:Go halt:Go");
 }
+
+TEST_CASE("reload: an edit inside a grafted subtree is made before the subtree moves", "[reload]") {
+  Fixture f;
+  f.script("E", {Status::Running});
+  auto tree = [&](const std::string& top, const std::string& inner) {
+    return build(f, R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <ReactiveSequence name="top"><Sequence name="s0"><Check name="a"/></Sequence>
+    <Sequence name="s1"><Sequence name="n"><Check name="b"/><Act name="E"/>)" +
+                        inner + "</Sequence></Sequence>" + top +
+                        "</ReactiveSequence></BehaviorTree></root>");
+  };
+  Agent agent(f.schema, f.params, 1);
+  agent.setProgram(tree("", ""));
+  agent.tick(0.0, nullptr);
+  const std::vector<Node> before = nodes(agent);  // M, top, s0, a, s1, n, b, E
+  REQUIRE(before.size() == 8);
+  // Both `top` and `n` gain a child: both are fresh; s0 and s1 are grafted into the new top,
+  // b and E into the new n, which is put in place inside s1 before s1 moves.
+  auto next = tree(R"(<Check name="z"/>)", R"(<Check name="c"/>)");
+  PreparedInstance prepared = editAhead(agent, agent.program(), next);
+  CHECK(prepared.edit->plan->replaces.size() == 2);
+  CHECK(prepared.edit->plan->grafts.size() == 4);
+  f.journal.events.clear();
+  agent.reloadProgram(next, {}, &prepared);
+  CHECK(f.journal.str().empty());  // E is not halted
+  CHECK(prepared.edit->subtrees.front() == nullptr);
+  const std::vector<Node> now = nodes(agent);
+  REQUIRE(now.size() == 10);  // M, top, s0, a, s1, n, b, E, c, z
+  CHECK(now[0].object == before[0].object);
+  CHECK(now[1].object != before[1].object);
+  for (std::size_t i : {2, 3, 4, 6, 7}) {
+    INFO(before[i].path);
+    CHECK(now[i].object == before[i].object);
+  }
+  CHECK(now[5].object != before[5].object);
+  CHECK(now[8].path == "M/top/s1/n/c");
+  CHECK(now[9].path == "M/top/z");
+  agent.tick(0.1, nullptr);
+  CHECK(f.journal.count("run:E") == 1);
+  CHECK(f.journal.count("start:E") == 0);
+}
