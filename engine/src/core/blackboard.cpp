@@ -64,6 +64,30 @@ SlotId BlackboardSchema::declare(std::string_view key, ValueType type, Scope sco
   return kNoSlot;
 }
 
+std::vector<SlotId> BlackboardSchema::changedIn(const BlackboardSchema& grown) const {
+  std::vector<SlotId> changed;
+  for (std::size_t i = 0; i < slots_.size() && i < grown.slots_.size(); ++i) {
+    const SlotInfo &a = slots_[i], &b = grown.slots_[i];
+    if (a.type != b.type || a.scope != b.scope || a.initial != b.initial)
+      changed.push_back(static_cast<SlotId>(i));
+  }
+  return changed;
+}
+
+void BlackboardSchema::extend(const BlackboardSchema& grown, const std::vector<SlotId>& changed) {
+  for (SlotId id : changed) slots_[id] = grown.slots_[id];
+  const std::size_t known = slots_.size();
+  for (std::size_t i = known; i < grown.slots_.size(); ++i) slots_.push_back(grown.slots_[i]);
+  if (grown.index_.size() > index_.size()) {
+    index_ = grown.index_;  // the same keys with the same ids: its table is valid here
+    return;
+  }
+  for (std::size_t i = known; i < slots_.size(); ++i) {
+    const std::uint64_t h = hashOf(slots_[i].key);
+    index_[place(slots_[i].key, h)] = std::uint64_t{tagOf(h)} << 32 | (i + 1);
+  }
+}
+
 void BlackboardSchema::reserve(std::size_t more) {
   slots_.reserve(slots_.size() + more);
   const std::size_t size = tableSize(slots_.size() + more);

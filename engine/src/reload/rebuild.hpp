@@ -27,6 +27,8 @@ struct ReloadJob {
   // do, so that the worker can make their instances ahead.
   std::vector<std::shared_ptr<const Program>> running;
   std::vector<std::size_t> players;
+  // Per role, per robot playing it (in team order): the lineage of its instance.
+  std::vector<std::vector<std::shared_ptr<const ProgramLineage>>> lineages;
 };
 
 struct TeamUpdate {
@@ -35,6 +37,7 @@ struct TeamUpdate {
   std::shared_ptr<ParamTable> params;
   std::shared_ptr<const Registry> registry;
   std::shared_ptr<const Tactics> tactics;  // null: the tactics file did not change
+  std::vector<SlotId> schemaChanged;  // existing slots the build changed (BlackboardSchema::extend)
 };
 
 struct RoleUpdate {
@@ -49,6 +52,7 @@ struct ReloadResult {
   bool nothing = false;  // nothing uses the changed files
   bool ok = false;
   std::string message;
+  std::string line;  // "libero: reload: <message>", with room for the latency the swap appends
   Diagnostics errors;
   std::vector<TeamUpdate> teams;
   std::vector<RoleUpdate> roles;
@@ -56,10 +60,10 @@ struct ReloadResult {
   std::vector<std::string> restartKinds;      // Lua skills whose code changed: instances restart
   double buildSeconds = 0;
   std::chrono::steady_clock::time_point seen;
-  std::unique_ptr<ReloadJob> job;  // released with the result, on the loop thread
+  std::unique_ptr<ReloadJob> job;  // released with the result
 };
 
-// Always a result, to be released on the loop thread.
+// Always a result. Once applied, the worker releases it (docs/reload.md, "Threads").
 std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job);
 
 // The files and node kinds of a program, for watching and for mapping Lua skill edits to roles.

@@ -5,7 +5,10 @@
 #include "reload/watcher.hpp"
 #include "script/lua_skill_module.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <sstream>
+#include <string_view>
 
 namespace libero {
 
@@ -59,7 +62,9 @@ void Reloader::run() {
     wake_.wait(lock, [&] { return stop_ || job_; });
     if (stop_) return;
     std::unique_ptr<ReloadJob> job = std::move(job_);
+    std::unique_ptr<ReloadResult> spent = std::move(spent_);
     lock.unlock();
+    spent.reset();  // the last swap's leftovers: old programs, fresh nodes it did not use
     {
       std::lock_guard w(watchMutex_);
       job->changed = watcher_->changed();
@@ -68,7 +73,7 @@ void Reloader::run() {
     lock.lock();
     std::unique_ptr<ReloadResult> result;
     if (!job->all && job->changed.empty()) {
-      result = std::make_unique<ReloadResult>();  // released on the loop thread, like any job
+      result = std::make_unique<ReloadResult>();  // released by the worker, like any job
       result->nothing = true;
       result->job = std::move(job);
     } else {
@@ -112,9 +117,10 @@ bool Reloader::request(bool all) {
   job_->all = all;
   for (const Role& r : roles_) {  // robots and programs: read here, on the thread that changes them
     job_->running.push_back(r.team->program(r.key));
-    std::size_t n = 0;
-    for (const TeamRobot& robot : r.team->robots()) n += robot.role == r.key;
-    job_->players.push_back(n);
+    auto& lineages = job_->lineages.emplace_back();
+    for (const TeamRobot& robot : r.team->robots())
+      if (robot.role == r.key) lineages.push_back(robot.agent->lineage());
+    job_->players.push_back(lineages.size());
   }
   busy_ = true;
   wake_.notify_one();
@@ -127,10 +133,10 @@ void Reloader::waitIdle() {
 }
 
 bool Reloader::poll(std::ostream& log) {
-  bool swapped = ready_ && apply(log, nullptr);
+  if (ready_ && apply(log, nullptr)) return true;  // the next check waits for the next cycle
   auto now = std::chrono::steady_clock::now();
   if (std::chrono::duration<double>(now - last_).count() >= interval && request(false)) last_ = now;
-  return swapped;
+  return false;
 }
 
 bool Reloader::check(std::ostream& log) {
@@ -156,48 +162,56 @@ bool Reloader::reloadAll(std::string& message) {
 // id in use stays valid), then each robot of a rebuilt role adopts the new program.
 bool Reloader::apply(std::ostream& log, std::string* message) {
   const auto start = std::chrono::steady_clock::now();
-  std::unique_ptr<ReloadResult> r;
   std::lock_guard lock(mutex_);
-  r = std::move(result_);
+  // Released by the worker at its next job (or with the reloader): a result may hold the last
+  // reference to an old program, and fresh nodes the swap did not use.
+  spent_ = std::move(result_);
+  ReloadResult* r = spent_.get();
   ready_ = false;
   if (r->nothing) {
     if (message) *message = "nothing to reload";
     return false;
   }
-  lastErrors_ = r->errors;
+  std::swap(lastErrors_, r->errors);
   if (!r->ok) {
     ++stats_.rejected;
     stats_.lastBuildSeconds = r->buildSeconds;
-    log << "libero: reload: " << r->message << "\n" << r->errors.str();
+    log << "libero: reload: " << r->message << "\n" << lastErrors_.str();
     if (message) *message = r->message;
     return false;
   }
   stats_.lastKeptNodes = 0;
   for (TeamUpdate& u : r->teams) {
     TeamRuntime& team = *r->job->teams[u.team];
-    team.schema() = *u.schema;
-    team.params() = *u.params;
-    registries_[u.team] = u.registry;
+    team.schema().extend(*u.schema, u.schemaChanged);  // the copies only gained entries
+    team.params().extend(*u.params);
+    std::swap(registries_[u.team], u.registry);  // the old one is released with the result
     if (u.tactics) team.replaceTactics(u.tactics);
   }
   for (RoleUpdate& ru : r->roles) {
     Role& role = roles_[ru.role];
-    role.def = std::move(ru.def);
-    role.files = std::move(ru.files);
-    role.kinds = std::move(ru.kinds);
+    std::swap(role.def, ru.def);  // swaps: what they held is released with the result
+    std::swap(role.files, ru.files);
+    std::swap(role.kinds, ru.kinds);
     stats_.lastKeptNodes +=
         role.team->replaceProgram(role.key, ru.program, r->restartKinds, &ru.prepared);
   }
-  luaSkills_ = r->luaSkills;
+  std::swap(luaSkills_, r->luaSkills);
   ++stats_.reloads;
   const auto end = std::chrono::steady_clock::now();
   stats_.lastBuildSeconds = r->buildSeconds;
   stats_.lastSwapSeconds = std::chrono::duration<double>(end - start).count();
   stats_.lastLatencySeconds = std::chrono::duration<double>(end - r->seen).count();
-  const std::string text =
-      r->message + " in " + std::to_string(stats_.lastLatencySeconds * 1000) + " ms";
-  log << "libero: reload: " << text << "\n";
-  if (message) *message = text;
+  // Still the swap's cycle: formatted into room the worker reserved, written at once.
+  char latency[32] = " in ";
+  char* last = std::to_chars(latency + 4, latency + sizeof latency - 3,
+                             stats_.lastLatencySeconds * 1000, std::chars_format::fixed, 3)
+                   .ptr;
+  last = std::copy_n(" ms", 3, last);
+  const std::string_view in(latency, static_cast<std::size_t>(last - latency));
+  r->line.append(in).push_back('\n');
+  log.write(r->line.data(), static_cast<std::streamsize>(r->line.size()));
+  if (message) *message = r->message + std::string(in);
   return true;
 }
 

@@ -3,42 +3,12 @@
 #include <libero/agent.hpp>
 
 #include "reload/adopt.hpp"
-#include "support/fixtures.hpp"
+#include "reload_agent.hpp"
 
 #include <catch2/catch.hpp>
 
 using namespace libero;
 using namespace libero::test;
-
-namespace {
-
-std::shared_ptr<const Program> build(Fixture& f, const std::string& xml) {
-  Diagnostics diag;
-  Document doc = readXml(xml, "reload.xml", diag);
-  auto p = buildProgram(f.registry, f.schema, f.params, {doc}, "", diag);
-  INFO(diag.str());
-  REQUIRE(p);
-  return p;
-}
-
-const char* kBefore = R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
-  <Sequence><Act name="A"/><Act name="B"/></Sequence></BehaviorTree></root>)";
-
-// An agent that ran kBefore once: A succeeded, B is running.
-struct Started {
-  Fixture f;
-  Agent agent{f.schema, f.params, 1};
-  std::shared_ptr<const Program> before;
-  Started() {
-    f.script("A", {Status::Success});
-    f.script("B", {Status::Running});
-    before = build(f, kBefore);
-    agent.setProgram(before);
-    agent.tick(0.0, nullptr);
-  }
-};
-
-}  // namespace
 
 TEST_CASE("reload: a running unchanged skill keeps running; onStart is not called again",
           "[reload]") {
@@ -123,8 +93,8 @@ TEST_CASE("reload: a leaf moved under an arbitrator or a reactive parent keeps t
 }
 
 TEST_CASE(
-    "reload: a swap prepared ahead (plan and instance) keeps the same state as one made at the "
-    "swap",
+    "reload: a swap prepared ahead (an edit of the instance) keeps the same state as one made at "
+    "the swap",
     "[reload]") {
   const char* edited = R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
   <Sequence><Act name="A"/><Act name="B"/><Act name="C"/></Sequence></BehaviorTree></root>)";
@@ -134,17 +104,13 @@ TEST_CASE(
     Started run;
     Fixture& f = run.f;
     Agent& agent = run.agent;
-    auto before = run.before;
     auto next = build(f, edited);
-    PreparedInstance prepared{
-        next->instantiate(),
-        std::make_shared<const std::vector<std::int32_t>>(planAdoption(*before, *next, {})),
-        before.get()};
-    CHECK((*prepared.predecessor)[0] == 0);  // the root, the Sequence, A and B match; C is new
-    CHECK(prepared.predecessor->back() == -1);
+    PreparedInstance prepared = editAhead(agent, run.before, next);
+    CHECK(prepared.edit->plan->source[0] == 0);       // the root stays; A and B are grafted
+    CHECK(prepared.edit->plan->source.back() == -1);  // C is new
     f.journal.events.clear();
     kept[ahead] = agent.reloadProgram(next, {}, ahead ? &prepared : nullptr);
-    CHECK((prepared.root == nullptr) == (ahead == 1));  // used only when asked to
+    CHECK((prepared.edit->subtrees.front() == nullptr) == (ahead == 1));  // used only when asked to
     agent.tick(0.1, nullptr);
     f.script("B", {Status::Success});
     agent.tick(0.2, nullptr);
@@ -156,23 +122,20 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "reload: a plan made for another program is not applied; the swap matches by path instead",
+    "reload: an edit made for another program is not applied; the swap matches by path instead",
     "[reload]") {
   Started run;
   Fixture& f = run.f;
   Agent& agent = run.agent;
-  auto before = run.before;
   auto other = build(
       f,
       R"(<root main_tree_to_execute="M"><BehaviorTree ID="M"><Act name="B"/></BehaviorTree></root>)");
   auto next = build(f, kBefore);
-  // Planned from `other`: the agent runs `before`, so the plan must not be used.
-  PreparedInstance prepared{
-      next->instantiate(),
-      std::make_shared<const std::vector<std::int32_t>>(planAdoption(*other, *next, {})),
-      other.get()};
+  // Planned from `other`: the agent runs `before`, so the edit must not be used.
+  PreparedInstance prepared = editAhead(agent, other, next);
   f.journal.events.clear();
   CHECK(agent.reloadProgram(next, {}, &prepared) >= 3);
+  CHECK(prepared.edit->subtrees.front() != nullptr);
   agent.tick(0.1, nullptr);
   CHECK(f.journal.str() == "run:B");
 }
