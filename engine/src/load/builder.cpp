@@ -221,6 +221,11 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, std::string path) {
   auto* spec = makeSpec<KindSpec>(def, id, std::move(path));
   spec->kind = kind;
   spec->ports = bindPorts(m, def, {});
+  // What a node's ports are bound to is part of what it is: the same element under a SubTree
+  // whose remapping changed reads other entries, and must not keep its old bindings over a
+  // reload (slot ids of a key never change, so an unchanged binding keeps the fingerprint).
+  for (const PortBinding& b : spec->ports)
+    spec->info.fingerprint = fnv(spec->info.fingerprint, std::to_string(b.slot));
   if (kind->check) kind->check(def, spec->ports, diag_);
   for (const auto& p : m.params) {
     if (params_.declare(p) == kNoParam)

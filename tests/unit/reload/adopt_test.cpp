@@ -139,3 +139,31 @@ TEST_CASE(
   agent.tick(0.1, nullptr);
   CHECK(f.journal.str() == "run:B");
 }
+
+TEST_CASE("reload: a running skill under a SubTree whose remapping changed restarts", "[reload]") {
+  auto tree = [](const char* key) {
+    return std::string(R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><Act name="A"/><SubTree ID="S" v="{)") +
+           key + R"(}"/></Sequence></BehaviorTree>
+  <BehaviorTree ID="S"><Act name="B" value="{v}"/></BehaviorTree></root>)";
+  };
+  Fixture f;
+  f.script("A", {Status::Success});
+  f.script("B", {Status::Running});
+  Agent agent(f.schema, f.params, 1);
+  agent.setProgram(build(f, tree("x")));
+  agent.tick(0.0, nullptr);
+  REQUIRE(f.journal.str() == "start:A start:B");
+  f.journal.events.clear();
+  // The same text again: B's element and binding are unchanged, it keeps running.
+  agent.reloadProgram(build(f, tree("x")));
+  agent.tick(0.1, nullptr);
+  CHECK(f.journal.str() == "run:B");
+  f.journal.events.clear();
+  // Only the call site changes: B's own element is the same, but it now reads {y}.
+  agent.reloadProgram(build(f, tree("y")));
+  CHECK(f.journal.str() == "halt:B");
+  f.journal.events.clear();
+  agent.tick(0.2, nullptr);
+  CHECK(f.journal.str() == "start:B");
+}
