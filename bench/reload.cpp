@@ -96,11 +96,16 @@ void BM_CycleNormal(benchmark::State& state) {
   Setup s;
   Reloader reloader({s.team.get()});
   std::ostringstream log;
-  double t = 0;
+  double t = 0, longest = 0;
   for (auto _ : state) {
+    const double c0 = threadCpuSeconds();
     reloader.poll(log);
     s.tick(t += 1.0 / 30);
+    longest = std::max(longest, threadCpuSeconds() - c0);
   }
+  // The baseline of BM_CycleDuringReload's longest cycle: the longest of as many cycles or more
+  // with no reload at all (what the machine's own noise gives a maximum).
+  state.counters["longest_us"] = 1e6 * longest;
 }
 BENCHMARK(BM_CycleNormal)->Unit(benchmark::kMicrosecond);
 
