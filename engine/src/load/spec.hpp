@@ -54,8 +54,8 @@ struct ProgramData {
   std::vector<std::string> files;
   const ParamTable* params = nullptr;
   std::unique_ptr<ScriptCompiler> scripts;  // owns every compiled expression
-  // Every spec, constructed in one arena: a build makes one per node, and as many separate heap
-  // blocks were a tenth of building a 10,000-node tree (and scattered the specs in memory).
+  // Every spec, constructed in one arena: a build makes one per node, and a heap block each
+  // cost an allocation per node and scattered the specs over memory.
   std::pmr::monotonic_buffer_resource arena;
   std::vector<NodeSpec*> specs;  // constructed in arena; destroyed by ~ProgramData
   ~ProgramData();

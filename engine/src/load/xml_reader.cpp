@@ -75,7 +75,7 @@ class XmlReader {
 
  private:
   // Fills `def` in place (a definition returned by value was moved into its parent's vector, and
-  // every attribute into its element's: a sixth of the reader's time).
+  // every attribute into its element's: 8% of the reader's instructions).
   void element(pugi::xml_node n, int depth, NodeDef& def) {
     def.tag = n.name();
     def.where = where(n);
