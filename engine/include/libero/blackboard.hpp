@@ -20,7 +20,9 @@ struct SlotInfo {
   std::string key;  // fully qualified: "ball_distance", or "Main/Approach/target" for subtree keys
   ValueType type = ValueType::Any;  // Any: weakly typed, takes the type of its first write
   Scope scope = Scope::Role;
-  Value initial;  // value after a reset (empty unless a default or literal remap gave one)
+  // 1 + where its value after a reset is in the schema's initial values; 0: empty. Few slots
+  // have one (a literal remap): a Value in every slot doubled the schema of a big tree.
+  std::uint32_t initial = 0;
 };
 
 // The names and types of one robot's blackboard entries. Programs resolve their keys against it
@@ -35,7 +37,9 @@ class BlackboardSchema {
   // Room for `more` slots beyond the current ones (a builder about to declare many).
   void reserve(std::size_t more);
   const SlotInfo& info(SlotId id) const { return slots_[id]; }
-  SlotInfo& info(SlotId id) { return slots_[id]; }
+  // The slot's value after a reset: empty unless a default or a literal remap gave one.
+  const Value& initial(SlotId id) const;
+  void setInitial(SlotId id, Value v);
   std::size_t size() const { return slots_.size(); }
   std::vector<std::string> keys() const;
   // Hot reload, where `grown` is a copy of this schema that a build extended: the existing slots
@@ -50,11 +54,15 @@ class BlackboardSchema {
   void rehash(std::size_t size);
 
   std::vector<SlotInfo> slots_;
+  std::vector<Value> initials_;
   // key -> slot: open addressing with linear probing over a power-of-two table. An entry is
-  // the key hash's high 32 bits and slot + 1 (0: empty); keys are compared in slots_. A build
-  // declares a slot for every bound port: with std::unordered_map, the node chasing and the
-  // modulo of each lookup were a fifth of building a 10,000-node tree.
-  std::vector<std::uint64_t> index_;
+  // the key hash's top 8 bits over slot + 1 in the low 24 (0: empty); keys are compared in
+  // slots_ only when the 8 bits match. A build declares a slot for every bound port: with
+  // std::unordered_map, the node chasing and the modulo of each lookup were a fifth of
+  // building a 10,000-node tree; then with 8-byte entries at most half full, the table of that
+  // tree (512 KB) did not stay in the cache, and each declare was a cache miss (13% of the
+  // load's time, perf). Four bytes at most two thirds full: 128 KB.
+  std::vector<std::uint32_t> index_;
 };
 
 // One robot's blackboard: a flat array of values indexed by SlotId, with a write counter per

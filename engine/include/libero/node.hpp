@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,7 +37,8 @@ struct NodeHooks {
   const Expression* onHalted = nullptr;
   const Expression* post = nullptr;
   bool any() const {
-    return failureIf || successIf || skipIf || whileTrue || onSuccess || onFailure || onHalted || post;
+    return failureIf || successIf || skipIf || whileTrue || onSuccess || onFailure || onHalted ||
+           post;
   }
 };
 
@@ -59,8 +61,10 @@ class PortError : public std::runtime_error {
 // (otherwise GCC warns, rightly, that an unbound Input<Vec2> literal may be uninitialised).
 template <class T>
 T zeroValue() {
-  if constexpr (std::is_same_v<T, Vec2>) return Vec2::Zero();
-  else return T{};
+  if constexpr (std::is_same_v<T, Vec2>)
+    return Vec2::Zero();
+  else
+    return T{};
 }
 
 template <class T>
@@ -80,7 +84,9 @@ class Input {
     const T* v = ctx.blackboard->get<T>(slot_);
     return v ? *v : fallback;
   }
-  bool available(const TickContext& ctx) const { return slot_ == kNoSlot || ctx.blackboard->has(slot_); }
+  bool available(const TickContext& ctx) const {
+    return slot_ == kNoSlot || ctx.blackboard->has(slot_);
+  }
   SlotId slot() const { return slot_; }
 
  private:
@@ -125,7 +131,7 @@ class Param {
 // What a node kind's factory gets to construct one node of one robot's instance.
 class NodeConfig {
  public:
-  NodeConfig(const NodeInfo& info, const NodeManifest& manifest, const std::vector<PortBinding>& ports,
+  NodeConfig(const NodeInfo& info, const NodeManifest& manifest, std::span<const PortBinding> ports,
              const ParamTable& params, std::vector<std::unique_ptr<Behavior>> children);
 
   const NodeInfo& info() const { return info_; }
@@ -150,7 +156,8 @@ class NodeConfig {
   template <class T>
   Param<T> param(const std::string& name) const {
     ParamId id = params_.find(name);
-    if (id == kNoParam) throw std::logic_error("parameter '" + name + "' is not declared by " + info_.id);
+    if (id == kNoParam)
+      throw std::logic_error("parameter '" + name + "' is not declared by " + info_.id);
     return Param<T>(id);
   }
   std::vector<std::unique_ptr<Behavior>>& children() { return children_; }
@@ -159,7 +166,7 @@ class NodeConfig {
   const PortBinding& require(const std::string& port, ValueType type) const;
   const NodeInfo& info_;
   const NodeManifest& manifest_;
-  const std::vector<PortBinding>& ports_;
+  std::span<const PortBinding> ports_;
   const ParamTable& params_;
   std::vector<std::unique_ptr<Behavior>> children_;
 };

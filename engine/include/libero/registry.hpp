@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,8 @@ using NodeFactory = std::function<std::unique_ptr<Behavior>(NodeConfig&)>;
 // A node kind's own load-time checks beyond names, types and child counts (for example "msec
 // must not be negative", "success_count exceeds the number of children"). Called by the builder
 // after the element's ports are bound; reports problems into diag at the element's locations.
-using NodeCheck = std::function<void(const NodeDef& element, const std::vector<PortBinding>& ports, Diagnostics& diag)>;
+using NodeCheck = std::function<void(const NodeDef& element, std::span<const PortBinding> ports,
+                                     Diagnostics& diag)>;
 
 struct NodeKind {
   NodeManifest manifest;
@@ -36,9 +38,9 @@ class Registry {
 
   template <class T>
   bool addSkill(NodeManifest manifest, std::string* error = nullptr) {
-    return add(std::move(manifest), [](NodeConfig& c) -> std::unique_ptr<Behavior> {
-      return std::make_unique<T>(c);
-    }, error);
+    return add(
+        std::move(manifest),
+        [](NodeConfig& c) -> std::unique_ptr<Behavior> { return std::make_unique<T>(c); }, error);
   }
 
   const NodeKind* find(const std::string& id) const;

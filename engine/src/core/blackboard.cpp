@@ -1,5 +1,7 @@
 #include <libero/blackboard.hpp>
 
+#include <stdexcept>
+
 namespace libero {
 
 std::string_view toString(Scope s) {
@@ -14,24 +16,31 @@ std::string_view toString(Scope s) {
 }
 
 namespace {
+constexpr std::uint32_t kSlotBits = 24, kSlotMask = (1u << kSlotBits) - 1;
 std::uint64_t hashOf(std::string_view key) { return std::hash<std::string_view>{}(key); }
-std::uint32_t tagOf(std::uint64_t hash) { return static_cast<std::uint32_t>(hash >> 32); }
-// Places for `slots` keys, at most half of them used: probes stay short.
+std::uint32_t tagOf(std::uint64_t hash) {
+  return static_cast<std::uint32_t>(hash >> 56) << kSlotBits;
+}
+std::uint32_t entry(std::uint64_t hash, std::size_t slot) {
+  return tagOf(hash) | static_cast<std::uint32_t>(slot + 1);
+}
+std::size_t slotOf(std::uint32_t e) { return (e & kSlotMask) - 1; }
+// Places for `slots` keys, at most two thirds of them used: probes stay short (tags make most
+// of a probe's steps a comparison of bytes in one cache line).
 std::size_t tableSize(std::size_t slots) {
   std::size_t size = 64;
-  while (size < 2 * slots) size *= 2;
+  while (2 * size < 3 * slots) size *= 2;
   return size;
 }
+const Value kEmpty;
 }  // namespace
 
 std::size_t BlackboardSchema::place(std::string_view key, std::uint64_t hash) const {
   const std::size_t mask = index_.size() - 1;
   for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
-    const std::uint64_t e = index_[i];
+    const std::uint32_t e = index_[i];
     if (e == 0) return i;
-    if (static_cast<std::uint32_t>(e >> 32) == tagOf(hash) &&
-        slots_[static_cast<std::uint32_t>(e) - 1].key == key)
-      return i;
+    if ((e & ~kSlotMask) == tagOf(hash) && slots_[slotOf(e)].key == key) return i;
   }
 }
 
@@ -40,21 +49,22 @@ void BlackboardSchema::rehash(std::size_t size) {
   index_.assign(size, 0);
   for (std::size_t s = 0; s < slots_.size(); ++s) {
     const std::uint64_t h = hashOf(slots_[s].key);
-    index_[place(slots_[s].key, h)] = std::uint64_t{tagOf(h)} << 32 | (s + 1);
+    index_[place(slots_[s].key, h)] = entry(h, s);
   }
 }
 
 SlotId BlackboardSchema::declare(std::string_view key, ValueType type, Scope scope) {
   // One probe for a new key and for a known one (the builder declares every bound port).
-  if (2 * (slots_.size() + 1) > index_.size()) rehash(tableSize(slots_.size() + 1));
+  if (2 * index_.size() < 3 * (slots_.size() + 1)) rehash(tableSize(slots_.size() + 1));
   const std::uint64_t h = hashOf(key);
-  std::uint64_t& e = index_[place(key, h)];
+  std::uint32_t& e = index_[place(key, h)];
   if (e == 0) {
-    e = std::uint64_t{tagOf(h)} << 32 | (slots_.size() + 1);
-    slots_.push_back({std::string(key), type, scope, {}});
+    if (slots_.size() >= kSlotMask) throw std::length_error("more than 16M blackboard entries");
+    e = entry(h, slots_.size());
+    slots_.push_back({std::string(key), type, scope, 0});
     return static_cast<SlotId>(slots_.size() - 1);
   }
-  const auto id = static_cast<SlotId>(static_cast<std::uint32_t>(e) - 1);
+  const auto id = static_cast<SlotId>(slotOf(e));
   SlotInfo& s = slots_[id];
   if (type == ValueType::Any || s.type == type) return id;
   if (s.type == ValueType::Any) {  // a weak entry takes the first strong type asked of it
@@ -68,14 +78,22 @@ std::vector<SlotId> BlackboardSchema::changedIn(const BlackboardSchema& grown) c
   std::vector<SlotId> changed;
   for (std::size_t i = 0; i < slots_.size() && i < grown.slots_.size(); ++i) {
     const SlotInfo &a = slots_[i], &b = grown.slots_[i];
-    if (a.type != b.type || a.scope != b.scope || a.initial != b.initial)
+    if (a.type != b.type || a.scope != b.scope ||
+        initial(static_cast<SlotId>(i)) != grown.initial(static_cast<SlotId>(i)))
       changed.push_back(static_cast<SlotId>(i));
   }
   return changed;
 }
 
 void BlackboardSchema::extend(const BlackboardSchema& grown, const std::vector<SlotId>& changed) {
-  for (SlotId id : changed) slots_[id] = grown.slots_[id];
+  // The copy's initial values are this schema's and then its own: its slots' indices into them
+  // hold here once the new ones are copied.
+  for (std::size_t i = initials_.size(); i < grown.initials_.size(); ++i)
+    initials_.push_back(grown.initials_[i]);
+  for (SlotId id : changed) {
+    slots_[id] = grown.slots_[id];
+    if (slots_[id].initial) initials_[slots_[id].initial - 1] = grown.initial(id);
+  }
   const std::size_t known = slots_.size();
   for (std::size_t i = known; i < grown.slots_.size(); ++i) slots_.push_back(grown.slots_[i]);
   if (grown.index_.size() > index_.size()) {
@@ -84,7 +102,22 @@ void BlackboardSchema::extend(const BlackboardSchema& grown, const std::vector<S
   }
   for (std::size_t i = known; i < slots_.size(); ++i) {
     const std::uint64_t h = hashOf(slots_[i].key);
-    index_[place(slots_[i].key, h)] = std::uint64_t{tagOf(h)} << 32 | (i + 1);
+    index_[place(slots_[i].key, h)] = entry(h, i);
+  }
+}
+
+const Value& BlackboardSchema::initial(SlotId id) const {
+  const std::uint32_t k = slots_[id].initial;
+  return k ? initials_[k - 1] : kEmpty;
+}
+
+void BlackboardSchema::setInitial(SlotId id, Value v) {
+  std::uint32_t& k = slots_[id].initial;
+  if (!k) {
+    initials_.push_back(std::move(v));
+    k = static_cast<std::uint32_t>(initials_.size());
+  } else {
+    initials_[k - 1] = std::move(v);
   }
 }
 
@@ -96,8 +129,8 @@ void BlackboardSchema::reserve(std::size_t more) {
 
 SlotId BlackboardSchema::find(std::string_view key) const {
   if (index_.empty()) return kNoSlot;
-  const std::uint64_t e = index_[place(key, hashOf(key))];
-  return e == 0 ? kNoSlot : static_cast<SlotId>(static_cast<std::uint32_t>(e) - 1);
+  const std::uint32_t e = index_[place(key, hashOf(key))];
+  return e == 0 ? kNoSlot : static_cast<SlotId>(slotOf(e));
 }
 
 std::vector<std::string> BlackboardSchema::keys() const {
@@ -114,14 +147,14 @@ void Blackboard::sync() {
   values_.resize(schema_->size());
   writes_.resize(schema_->size(), 0);
   for (std::size_t i = old; i < values_.size(); ++i)
-    values_[i] = schema_->info(static_cast<SlotId>(i)).initial;
+    values_[i] = schema_->initial(static_cast<SlotId>(i));
 }
 
 void Blackboard::resetScope(Scope scope) {
   for (std::size_t i = 0; i < values_.size(); ++i) {
     const SlotInfo& s = schema_->info(static_cast<SlotId>(i));
     if (s.scope == scope) {
-      values_[i] = s.initial;
+      values_[i] = schema_->initial(static_cast<SlotId>(i));
       ++writes_[i];
     }
   }

@@ -5,9 +5,13 @@
 namespace libero {
 
 NodeConfig::NodeConfig(const NodeInfo& info, const NodeManifest& manifest,
-                       const std::vector<PortBinding>& ports, const ParamTable& params,
+                       std::span<const PortBinding> ports, const ParamTable& params,
                        std::vector<std::unique_ptr<Behavior>> children)
-    : info_(info), manifest_(manifest), ports_(ports), params_(params), children_(std::move(children)) {}
+    : info_(info),
+      manifest_(manifest),
+      ports_(ports),
+      params_(params),
+      children_(std::move(children)) {}
 
 const PortBinding* NodeConfig::binding(std::string_view port) const {
   for (const auto& b : ports_)
@@ -17,10 +21,13 @@ const PortBinding* NodeConfig::binding(std::string_view port) const {
 
 const PortBinding& NodeConfig::require(const std::string& port, ValueType type) const {
   const PortBinding* b = binding(port);
-  if (!b) throw std::logic_error(info_.id + " asks for port '" + port + "' that its manifest does not declare");
+  if (!b)
+    throw std::logic_error(info_.id + " asks for port '" + port +
+                           "' that its manifest does not declare");
   if (b->type != type && b->type != ValueType::Any)
-    throw std::logic_error(info_.id + " reads port '" + port + "' as " + std::string(toString(type)) +
-                           " but declares it as " + std::string(toString(b->type)));
+    throw std::logic_error(info_.id + " reads port '" + port + "' as " +
+                           std::string(toString(type)) + " but declares it as " +
+                           std::string(toString(b->type)));
   return *b;
 }
 

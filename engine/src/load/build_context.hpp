@@ -73,7 +73,7 @@ class BuildContext {
 
   // Blackboard: the slot of `key` in the current scope, created if needed, with type checks
   // reported at `where`. kNoSlot after a diagnostic.
-  virtual SlotId key(std::string key, ValueType type, const SourceLocation& where) = 0;
+  virtual SlotId key(std::string_view key, ValueType type, const SourceLocation& where) = 0;
   // Declares a key private to the current scope (option arguments, state_time, ...).
   virtual SlotId localKey(const std::string& key, ValueType type, const SourceLocation& where) = 0;
   virtual void pushScope(const std::string& prefix, std::map<std::string, Remap> remaps,
@@ -81,8 +81,10 @@ class BuildContext {
   virtual void popScope() = 0;
 
   // Binds every port of `manifest` from the element's attributes (literals, {key}, defaults)
-  // and reports unknown attributes, missing required ports, bad literals and type clashes.
-  virtual std::vector<PortBinding> bindPorts(
+  // and reports unknown attributes, missing required ports, bad literals and type clashes. The
+  // bindings are constructed in the program's arena (one allocation per port list was a tenth of
+  // a build's allocations); the spec that keeps them destroys them.
+  virtual std::span<PortBinding> bindPorts(
       const NodeManifest& manifest, const NodeDef& def,
       const std::vector<std::string>& extraAttributes = {}) = 0;
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <optional>
 #include <set>
 
@@ -13,9 +14,41 @@ using namespace std::string_view_literals;  // tag == "SubTree"sv compares sizes
 
 namespace {
 
-std::uint64_t fnv(std::uint64_t h, std::string_view s) {
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return (h ^ 0xff) * 1099511628211ull;
+// The last `n` < 8 bytes at `p` as one word, in loads of four, two and one (a memcpy of a
+// variable size is a call; a byte at a time was a fifth of hashing).
+std::uint64_t loadTail(const char* p, std::size_t n) {
+  std::uint64_t word = 0;
+  if (n & 4) {
+    std::uint32_t four;
+    std::memcpy(&four, p, 4);
+    word = four, p += 4;
+  }
+  if (n & 2) {
+    std::uint16_t two;
+    std::memcpy(&two, p, 2);
+    word = word << 16 | two, p += 2;
+  }
+  if (n & 1) word = word << 8 | static_cast<unsigned char>(*p);
+  return word;
+}
+
+// Mixes `x` into the fingerprint `h`: a multiply and a rotation, so that order matters.
+std::uint64_t mix(std::uint64_t h, std::uint64_t x) {
+  h = (h ^ x) * 0x9e3779b97f4a7c15ull;
+  return h ^ (h >> 29);
+}
+
+// Mixes a text, eight bytes a step (a byte a step was 8% of a build), then its length, so that
+// "ab" + "c" and "a" + "bc" differ.
+std::uint64_t mix(std::uint64_t h, std::string_view s) {
+  std::size_t i = 0;
+  for (; i + 8 <= s.size(); i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, s.data() + i, 8);
+    h = mix(h, word);
+  }
+  if (i < s.size()) h = mix(h, loadTail(s.data() + i, s.size() - i));
+  return mix(h, s.size());
 }
 
 // How many attributes of an element and its descendants name a blackboard entry: about the
@@ -51,7 +84,6 @@ Builder::Builder(const Registry& registry, BlackboardSchema& schema, ParamTable&
       params_(params),
       diag_(diag),
       data_(std::make_unique<ProgramData>()) {
-  data_->scripts = makeLuaScriptCompiler();
   data_->params = &params_;
   scopes_.push_back({"", {}, false, {}});
 }
@@ -63,7 +95,7 @@ void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id
   spec.info.name = name ? name->value : id;
   spec.info.path = std::move(path);
   spec.info.where = def.where;
-  std::uint64_t h = fnv(1469598103934665603ull, def.tag);
+  std::uint64_t h = mix(1469598103934665603ull, def.tag);
   // Attributes in name order, so that reordering them does not change the fingerprint. Most
   // elements have a handful: sorted on the stack, without an allocation.
   auto before = [](const AttributeDef* a, const AttributeDef* b) {
@@ -80,12 +112,19 @@ void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id
   }
   for (std::size_t i = 0; i < n; ++i) attrs[i] = &def.attributes[i];
   std::sort(attrs, attrs + n, before);
-  for (std::size_t i = 0; i < n; ++i) h = fnv(fnv(h, attrs[i]->name), attrs[i]->value);
+  for (std::size_t i = 0; i < n; ++i) h = mix(mix(h, attrs[i]->name), attrs[i]->value);
   for (const auto& c : def.children) {
     const AttributeDef* childName = c.attribute("name");
-    h = fnv(fnv(h, c.tag), childName ? std::string_view(childName->value) : std::string_view());
+    h = mix(mix(h, c.tag), childName ? std::string_view(childName->value) : std::string_view());
   }
   spec.info.fingerprint = h;
+}
+
+// Made on the first script: a Lua state costs as much as reading 500 nodes, and most trees of a
+// big program have no script.
+ScriptCompiler& Builder::scripts() {
+  if (!data_->scripts) data_->scripts = makeLuaScriptCompiler();
+  return *data_->scripts;
 }
 
 void* Builder::specMemory(std::size_t size, std::size_t align) {
@@ -151,7 +190,11 @@ std::vector<std::string> Builder::definitionIds() const {
 // A tree names a few kinds thousands of times: each is looked up in the node compilers and the
 // registry (both ordered maps) once per build.
 const Builder::KindLookup& Builder::lookUp(const std::string& id) {
+  // Siblings are often of one kind (a sequence of conditions, the leaves of a generated tree):
+  // the last answer is checked before the table.
+  if (lastKind_ && lastKind_->first == id) return lastKind_->second;
   auto [it, inserted] = kinds_.try_emplace(id);
+  lastKind_ = &*it;
   if (inserted) {
     it->second.compiler = findNodeCompiler(id);
     if (!it->second.compiler) it->second.kind = registry_.find(id);
@@ -173,7 +216,7 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, std::string path) {
     if (spec) hooks(def, *const_cast<NodeSpec*>(spec));
     return spec;
   }
-  std::string id = def.tag;
+  const std::string* idText = &def.tag;  // the element's own strings: not copied
   const bool explicitForm = def.tag == "Action"sv || def.tag == "Condition"sv ||
                             def.tag == "Control"sv || def.tag == "Decorator"sv;
   if (explicitForm) {
@@ -185,12 +228,13 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, std::string path) {
       diag_.error(def.where, "<" + def.tag + "> needs an ID attribute naming the node");
       return nullptr;
     }
-    id = a->value;
+    idText = &a->value;
   } else if (const AttributeDef* a = def.attribute("ID")) {
     diag_.error(a->where, "<" + def.tag +
                               "> is already a node ID; an ID attribute is only allowed on "
                               "<Action>, <Condition>, <Control>, <Decorator> and <SubTree>");
   }
+  const std::string& id = *idText;
   const KindLookup& found = lookUp(id);
   if (found.compiler) return (*found.compiler)(def, id, path, *this);
   const NodeKind* kind = found.kind;
@@ -225,7 +269,7 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, std::string path) {
   // whose remapping changed reads other entries, and must not keep its old bindings over a
   // reload (slot ids of a key never change, so an unchanged binding keeps the fingerprint).
   for (const PortBinding& b : spec->ports)
-    spec->info.fingerprint = fnv(spec->info.fingerprint, std::to_string(b.slot));
+    spec->info.fingerprint = mix(spec->info.fingerprint, std::uint64_t{b.slot});
   if (kind->check) kind->check(def, spec->ports, diag_);
   for (const auto& p : m.params) {
     if (params_.declare(p) == kNoParam)
@@ -272,7 +316,7 @@ const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& 
     Remap r;
     r.where = a.where;
     if (auto key = referencedKey(a.value, a.name))
-      r.parentKey = *key;
+      r.parentKey = std::string(*key);
     else
       r.literal = a.value, r.isLiteral = true;
     remaps[a.name] = r;
@@ -308,7 +352,7 @@ void Builder::applyModel(const std::string& id, const NodeDef& callSite,
     Remap r;
     r.where = def->where;
     if (auto key = referencedKey(def->value, name))
-      r.parentKey = *key;
+      r.parentKey = std::string(*key);
     else
       r.literal = def->value, r.isLiteral = true;
     remaps[name] = r;

@@ -15,7 +15,8 @@ namespace libero {
 bool isPortName(std::string_view name);
 // The blackboard key a port's or a remap's text names: `{key}`, `{=}` or `=` (the port's own
 // name); nullopt for a literal.
-std::optional<std::string> referencedKey(const std::string& value, const std::string& portName);
+// A view into `value` or `portName`.
+std::optional<std::string_view> referencedKey(std::string_view value, std::string_view portName);
 
 class Builder final : public BuildContext {
  public:
@@ -39,13 +40,13 @@ class Builder final : public BuildContext {
   const NodeSpec* compileReference(const std::string& id, const NodeDef& callSite,
                                    const std::string& path) override;
   const NodeDef* definition(const std::string& id) const override;
-  SlotId key(std::string key, ValueType type, const SourceLocation& where) override;
+  SlotId key(std::string_view key, ValueType type, const SourceLocation& where) override;
   SlotId localKey(const std::string& key, ValueType type, const SourceLocation& where) override;
   void pushScope(const std::string& prefix, std::map<std::string, Remap> remaps,
                  bool autoremap) override;
   void popScope() override;
-  std::vector<PortBinding> bindPorts(const NodeManifest& manifest, const NodeDef& def,
-                                     const std::vector<std::string>& extraAttributes) override;
+  std::span<PortBinding> bindPorts(const NodeManifest& manifest, const NodeDef& def,
+                                   const std::vector<std::string>& extraAttributes) override;
   void expression(const std::string& text, const SourceLocation& where, ExpressionUse use,
                   const Expression** target) override;
   void hooks(const NodeDef& def, NodeSpec& spec) override;
@@ -85,15 +86,16 @@ class Builder final : public BuildContext {
   };
   const KindLookup& lookUp(const std::string& id);
 
-  SlotId resolve(std::size_t level, std::string key, ValueType type, const SourceLocation& where,
-                 bool create);
+  SlotId resolve(std::size_t level, std::string_view key, ValueType type,
+                 const SourceLocation& where, bool create);
   SlotId literalSlot(const std::string& local, const Remap& remap, ValueType type,
                      const SourceLocation& where);
-  SlotId declareChecked(const std::string& qualified, ValueType type, Scope scope,
+  SlotId declareChecked(std::string_view qualified, ValueType type, Scope scope,
                         const SourceLocation& where);
   void applyModel(const std::string& id, const NodeDef& callSite,
                   std::map<std::string, Remap>& remaps, bool autoremap);
   void compilePending();
+  ScriptCompiler& scripts();
   std::vector<std::string> definitionIds() const;
 
   const Registry& registry_;
@@ -103,7 +105,8 @@ class Builder final : public BuildContext {
   std::unique_ptr<ProgramData> data_;
   std::map<std::string, const NodeDef*> definitions_;
   std::map<std::string, const NodeDef*> models_;
-  std::unordered_map<std::string, KindLookup> kinds_;  // by node ID: see lookUp
+  std::unordered_map<std::string, KindLookup> kinds_;                   // by node ID: see lookUp
+  const std::pair<const std::string, KindLookup>* lastKind_ = nullptr;  // lookUp's last answer
   std::vector<ScopeFrame> scopes_;
   std::vector<std::string> stack_;  // definitions being compiled, for cycle detection
   std::vector<std::optional<SourceLocation>> firstUse_;  // by SlotId: where the build first used it

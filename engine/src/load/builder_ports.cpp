@@ -13,19 +13,20 @@ bool isPortName(std::string_view name) {
   return !name.empty() && std::isalpha(static_cast<unsigned char>(name[0]));
 }
 
-std::optional<std::string> referencedKey(const std::string& value, const std::string& portName) {
+std::optional<std::string_view> referencedKey(std::string_view value, std::string_view portName) {
   if (value.size() >= 2 && value.front() == '{' && value.back() == '}') {
-    std::string key = value.substr(1, value.size() - 2);
+    const std::string_view key = value.substr(1, value.size() - 2);
     return key == "=" ? portName : key;
   }
   if (value == "=") return portName;
   return std::nullopt;
 }
 
-std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const NodeDef& def,
-                                            const std::vector<std::string>& extraAttributes) {
-  std::vector<PortBinding> out;
-  out.reserve(manifest.ports.size());
+std::span<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const NodeDef& def,
+                                          const std::vector<std::string>& extraAttributes) {
+  auto* bindings = static_cast<PortBinding*>(
+      specMemory(manifest.ports.size() * sizeof(PortBinding), alignof(PortBinding)));
+  std::size_t bound = 0;
   // One pass over the attributes finds each port's attribute and every unknown one. Most kinds
   // have a few ports: their attributes are noted on the stack.
   constexpr std::size_t kInline = 16;
@@ -61,7 +62,7 @@ std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const 
   }
   for (std::size_t k = 0; k < nPorts; ++k) {
     const PortSpec& port = manifest.ports[k];
-    PortBinding b;
+    PortBinding& b = *new (bindings + bound++) PortBinding();
     b.name = port.name;
     b.direction = port.direction;
     b.type = port.type;
@@ -79,7 +80,6 @@ std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const 
                   "'" + manifest.id + "' is missing the required port '" + port.name + "' (" +
                       std::string(toString(port.type)) + ")",
                   port.description.empty() ? std::string() : port.description);
-      out.push_back(std::move(b));
       continue;
     }
     const std::string& text = *textPtr;
@@ -88,7 +88,7 @@ std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const 
       if (k->empty()) {
         diag_.error(where, "empty blackboard reference in port '" + port.name + "'");
       } else {
-        b.slot = key(std::move(*k), port.type, where);
+        b.slot = key(*k, port.type, where);
       }
     } else if (port.direction != PortDirection::Input) {
       // Suggest the key the author probably meant: the literal itself when it looks like a key.
@@ -110,14 +110,13 @@ std::vector<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const 
                   : port.type == ValueType::Pose2 ? "write x;y;theta"
                                                   : std::string());
     }
-    out.push_back(std::move(b));
   }
-  return out;
+  return {bindings, bound};
 }
 
 void Builder::expression(const std::string& text, const SourceLocation& where, ExpressionUse use,
                          const Expression** target) {
-  auto names = data_->scripts->parse(text, use, Dialect::Auto, where, diag_);
+  auto names = scripts().parse(text, use, Dialect::Auto, where, diag_);
   if (!names) return;
   // Assignments create their keys now (BT.CPP `:=`), so that later reads resolve.
   for (const auto& w : names->writes) {
@@ -202,7 +201,7 @@ void Builder::compilePending() {
         resolveName(n, true);
     scopes_ = std::move(saved);
     if (!ok) continue;
-    *p.target = data_->scripts->compile(p.text, p.use, Dialect::Auto, p.where, resolved, diag_);
+    *p.target = scripts().compile(p.text, p.use, Dialect::Auto, p.where, resolved, diag_);
   }
   pending_.clear();
 }

@@ -23,14 +23,14 @@ void Builder::pushScope(const std::string& prefix, std::map<std::string, Remap> 
 
 void Builder::popScope() { scopes_.pop_back(); }
 
-SlotId Builder::declareChecked(const std::string& qualified, ValueType type, Scope scope,
+SlotId Builder::declareChecked(std::string_view qualified, ValueType type, Scope scope,
                                const SourceLocation& where) {
   SlotId id = schema_.declare(qualified, type, scope);
   if (id == kNoSlot) {
     SlotId existing = schema_.find(qualified);
     const bool known = existing < firstUse_.size() && firstUse_[existing];
     diag_.error(where,
-                "blackboard entry '" + qualified + "' is used here as " +
+                "blackboard entry '" + std::string(qualified) + "' is used here as " +
                     std::string(toString(type)) + " but it is a " +
                     std::string(toString(schema_.info(existing).type)) + " entry",
                 known ? "first declared at " + firstUse_[existing]->str() : std::string());
@@ -42,24 +42,24 @@ SlotId Builder::declareChecked(const std::string& qualified, ValueType type, Sco
   return id;
 }
 
-SlotId Builder::resolve(std::size_t level, std::string key, ValueType type,
+SlotId Builder::resolve(std::size_t level, std::string_view key, ValueType type,
                         const SourceLocation& where, bool create) {
   if (!key.empty() && key[0] == '@') {
     level = 0;
-    key = key.substr(1);
+    key.remove_prefix(1);
   }
   while (true) {
-    const ScopeFrame& f = scopes_[level];
-    if (level > 0 && f.locals.count(key)) {
-      const std::string local = f.prefix + "/" + key;
-      return create ? declareChecked(local, type, Scope::Subtree, where) : schema_.find(local);
-    }
     if (level == 0) {
       // declare keeps an existing key's scope: one hash lookup, not a find and a declare.
       return create ? declareChecked(key, type, Scope::Role, where) : schema_.find(key);
     }
-    std::string local = f.prefix + "/" + key;
-    auto r = f.remaps.find(key);
+    // Views until here: the main tree's keys (most of a program's) are never copied.
+    const ScopeFrame& f = scopes_[level];
+    const std::string name(key);
+    const std::string local = f.prefix + "/" + name;
+    if (f.locals.count(name))
+      return create ? declareChecked(local, type, Scope::Subtree, where) : schema_.find(local);
+    auto r = f.remaps.find(name);
     // World, team and robot entries are visible from every scope (a deliberate difference
     // from BT.CPP, where nothing crosses a subtree boundary unremapped; docs/trees.md).
     if (r == f.remaps.end()) {
@@ -69,10 +69,10 @@ SlotId Builder::resolve(std::size_t level, std::string key, ValueType type,
     }
     if (r != f.remaps.end()) {
       if (!r->second.isLiteral) {
-        key = r->second.parentKey;
+        key = r->second.parentKey;  // lives in the frame as long as the build
         if (!key.empty() && key[0] == '@') {
           level = 0;
-          key = key.substr(1);
+          key.remove_prefix(1);
         } else {
           --level;
         }
@@ -108,12 +108,12 @@ SlotId Builder::literalSlot(const std::string& local, const Remap& remap, ValueT
     return kNoSlot;
   }
   SlotId id = declareChecked(local, t, Scope::Subtree, where);
-  if (id != kNoSlot) schema_.info(id).initial = *v;
+  if (id != kNoSlot) schema_.setInitial(id, std::move(*v));
   return id;
 }
 
-SlotId Builder::key(std::string k, ValueType type, const SourceLocation& where) {
-  const SlotId slot = resolve(scopes_.size() - 1, std::move(k), type, where, true);
+SlotId Builder::key(std::string_view k, ValueType type, const SourceLocation& where) {
+  const SlotId slot = resolve(scopes_.size() - 1, k, type, where, true);
   markReferenced(slot);
   return slot;
 }

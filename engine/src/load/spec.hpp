@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <memory_resource>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -42,7 +43,8 @@ struct NodeSpec {
 // A node of a registered kind: ports bound, children compiled.
 struct KindSpec : NodeSpec {
   const NodeKind* kind = nullptr;
-  std::vector<PortBinding> ports;
+  std::span<PortBinding> ports;  // constructed in the program's arena by bindPorts
+  ~KindSpec() override { std::destroy(ports.begin(), ports.end()); }
   std::unique_ptr<Behavior> create(const Instantiator& in) const override;
 };
 

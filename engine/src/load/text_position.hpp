@@ -2,6 +2,8 @@
 #include <libero/error.hpp>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -34,8 +36,18 @@ class TextPosition {
       ++cursor_.line;
       cursor_.column = 1;
     }
-    for (; p < end; ++p)  // columns count characters as editors do: UTF-8 continuation bytes
-      cursor_.column += (static_cast<unsigned char>(*p) & 0xC0) != 0x80;  // do not start one
+    // Columns count characters as editors do: UTF-8 continuation bytes (10xxxxxx) do not start
+    // one. Eight bytes a step: a byte's top bit set and the next bit clear marks one.
+    for (; end - p >= 8; p += 8) cursor_.column += characters(p, 8);
+    // The rest (most positions are a few bytes after the last one): one step too, when eight
+    // bytes can be read, the ones past `end` masked off.
+    if constexpr (std::endian::native == std::endian::little) {
+      if (p < end && text + text_->size() - p >= 8) {
+        cursor_.column += characters(p, static_cast<int>(end - p));
+        p = end;
+      }
+    }
+    for (; p < end; ++p) cursor_.column += (static_cast<unsigned char>(*p) & 0xC0) != 0x80;
     cursor_.offset = target;
     return {file_, cursor_.line, cursor_.column};
   }
@@ -68,6 +80,15 @@ class TextPosition {
     auto it = std::upper_bound(starts.begin(), starts.end(), offset);
     const auto line = static_cast<std::size_t>(it - starts.begin());
     cursor_ = {starts[line - 1], static_cast<int>(line), 1};
+  }
+
+  // Characters among the first n (1 to 8) of the eight bytes at p: a byte with its top bit set
+  // and the next one clear continues a character.
+  static int characters(const char* p, int n) {
+    std::uint64_t w;
+    std::memcpy(&w, p, 8);
+    const std::uint64_t mask = n == 8 ? ~0ull : (1ull << (8 * n)) - 1;
+    return n - std::popcount(w & ~(w << 1) & 0x8080808080808080ull & mask);
   }
 
   const std::string* text_;  // outlives this object: the reader's input

@@ -77,8 +77,10 @@ class XmlReader {
   // Fills `def` in place (a definition returned by value was moved into its parent's vector, and
   // every attribute into its element's: 8% of the reader's instructions).
   void element(pugi::xml_node n, int depth, NodeDef& def) {
-    def.tag = n.name();
-    def.where = where(n);
+    // pugixml's accessors are calls into its library: each name is asked for once.
+    const char* tag = n.name();
+    def.tag = tag;
+    def.where = elementAt(tag);
     if (depth > kMaxDepth) {
       diag_.error(def.where, "nesting deeper than " + std::to_string(kMaxDepth) + " levels");
       return;
@@ -91,9 +93,10 @@ class XmlReader {
     def.children.reserve(children);
     for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) {
       AttributeDef& attribute = def.attributes.emplace_back();
-      attribute.name = a.name();
+      const char* name = a.name();
+      attribute.name = name;
       attribute.value = a.value();
-      attribute.where = where(a);
+      attribute.where = pos_.at(offsetOf(name));
     }
     for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling())
       if (c.type() == pugi::node_element) element(c, depth + 1, def.children.emplace_back());
@@ -107,8 +110,9 @@ class XmlReader {
   }
 
   // The '<' of an element: its name starts just after it.
-  SourceLocation where(pugi::xml_node n) const {
-    const std::ptrdiff_t name = offsetOf(n.name());
+  SourceLocation where(pugi::xml_node n) const { return elementAt(n.name()); }
+  SourceLocation elementAt(const char* tag) const {
+    const std::ptrdiff_t name = offsetOf(tag);
     return pos_.at(name < 0 ? name : name - 1);
   }
   SourceLocation where(pugi::xml_attribute a) const { return pos_.at(offsetOf(a.name())); }

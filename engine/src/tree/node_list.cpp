@@ -38,14 +38,14 @@ SourceLocation portLocation(const NodeDef& element, const std::string& port) {
   return a ? a->where : element.where;
 }
 
-const std::int64_t* intLiteral(const std::vector<PortBinding>& ports, const std::string& port) {
+const std::int64_t* intLiteral(std::span<const PortBinding> ports, const std::string& port) {
   for (const auto& b : ports)
     if (b.name == port && b.slot == kNoSlot) return std::get_if<std::int64_t>(&b.literal);
   return nullptr;
 }
 
 NodeCheck nonNegativeLiterals(std::vector<std::string> names) {
-  return [names = std::move(names)](const NodeDef& def, const std::vector<PortBinding>& ports,
+  return [names = std::move(names)](const NodeDef& def, std::span<const PortBinding> ports,
                                     Diagnostics& diag) {
     for (const auto& name : names) {
       const std::int64_t* v = intLiteral(ports, name);

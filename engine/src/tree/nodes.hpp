@@ -35,7 +35,7 @@ NodeCheck nonNegativeLiterals(std::vector<std::string> ports);
 // The location of a port's attribute, or of the element when the port took its default.
 SourceLocation portLocation(const NodeDef& element, const std::string& port);
 // The bound literal of an integer port, or null when it reads the blackboard.
-const std::int64_t* intLiteral(const std::vector<PortBinding>& ports, const std::string& port);
+const std::int64_t* intLiteral(std::span<const PortBinding> ports, const std::string& port);
 
 // One function per node file.
 NodeKind sequenceNode();

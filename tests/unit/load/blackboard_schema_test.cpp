@@ -53,3 +53,33 @@ TEST_CASE("A second type for a key is refused; a weak entry takes the first stro
   CHECK(schema.info(w).type == ValueType::String);
   CHECK(schema.declare("w", ValueType::Bool, Scope::Role) == kNoSlot);
 }
+
+TEST_CASE("Initial values: only the slots given one have one; extend copies new and changed ones",
+          "[load][blackboard]") {
+  BlackboardSchema schema;
+  const SlotId speed = schema.declare("speed", ValueType::Double, Scope::Subtree);
+  const SlotId plain = schema.declare("plain", ValueType::Int, Scope::Role);
+  schema.setInitial(speed, 0.5);
+  CHECK(std::get<double>(schema.initial(speed)) == 0.5);
+  CHECK(std::holds_alternative<std::monostate>(schema.initial(plain)));
+
+  // A reload builds against a copy: it changes one initial value, gives another slot its first,
+  // and adds a slot with one.
+  BlackboardSchema grown = schema;
+  grown.setInitial(speed, 0.7);
+  grown.setInitial(plain, std::int64_t{3});
+  const SlotId added = grown.declare("added", ValueType::String, Scope::Subtree);
+  grown.setInitial(added, std::string("far"));
+  CHECK(std::get<double>(schema.initial(speed)) == 0.5);  // the copy is its own
+
+  const std::vector<SlotId> changed = schema.changedIn(grown);
+  CHECK(changed == std::vector<SlotId>{speed, plain});
+  schema.extend(grown, changed);
+  CHECK(std::get<double>(schema.initial(speed)) == 0.7);
+  CHECK(std::get<std::int64_t>(schema.initial(plain)) == 3);
+  REQUIRE(schema.find("added") == added);
+  CHECK(std::get<std::string>(schema.initial(added)) == "far");
+  Blackboard board(schema);
+  CHECK(std::get<double>(board.value(speed)) == 0.7);
+  CHECK(std::get<std::string>(board.value(added)) == "far");
+}

@@ -143,7 +143,7 @@ TEST_CASE("a TreeNodesModel port default applies when the SubTree omits the port
   CHECK(f.blackboard->writeCount(result) == 2);
   SlotId firstSpeed = f.schema.find("M/Sequence/S/speed");  // the first SubTree's own entry
   REQUIRE(firstSpeed != kNoSlot);
-  CHECK(std::get<double>(f.schema.info(firstSpeed).initial) == Approx(0.7));
+  CHECK(std::get<double>(f.schema.initial(firstSpeed)) == Approx(0.7));
 }
 
 TEST_CASE("several definitions without main_tree_to_execute is an error", "[load][builder]") {

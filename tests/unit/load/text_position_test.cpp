@@ -36,3 +36,32 @@ TEST_CASE("Text positions are the same asked forwards, backwards or by line and 
   CHECK(loc(backward.atLineByte(9, 4)) == "9:5");  // a line past the end keeps the mark
   CHECK(backward.at(0).file == "f.xml");
 }
+
+// Columns are counted eight bytes a step, and the last few bytes of a step masked off: every
+// offset of lines with characters of one to four bytes gives the column a character-by-character
+// count gives, asked every byte (short steps), every 13th byte (whole words and a tail) and up to
+// the text's last bytes (where eight cannot be read).
+TEST_CASE("Columns count characters across words of eight bytes", "[load][location]") {
+  const std::string text =
+      "  <Act name=\"Ballf\xC3\xBChrung \xE2\x86\x92 Tor\" angle=\"90\xC2\xB0\" "
+      "x=\"\xF0\x9F\x98\x80\"/>\n"
+      "\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9 abcdefghijklmnop \xE2\x86\x92\n"
+      "tail \xC3\xA9";
+  auto expected = [&](std::size_t offset) {
+    int line = 1, column = 1;
+    for (std::size_t i = 0; i < offset; ++i) {
+      if (text[i] == '\n') {
+        ++line, column = 1;
+      } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+        ++column;
+      }
+    }
+    return std::to_string(line) + ":" + std::to_string(column);
+  };
+  for (std::size_t stride : {std::size_t{1}, std::size_t{13}}) {
+    TextPosition pos(text, "u.xml");
+    for (std::size_t offset = 0; offset <= text.size(); offset += stride)
+      REQUIRE(loc(pos.at(static_cast<std::ptrdiff_t>(offset))) == expected(offset));
+    REQUIRE(loc(pos.at(static_cast<std::ptrdiff_t>(text.size()))) == expected(text.size()));
+  }
+}

@@ -81,7 +81,7 @@ class Parallel final : public TreeNode {
 
 // Literal thresholds larger than the number of children can never be met: a load error here
 // (BT.CPP throws on the first tick).
-void checkThresholds(const NodeDef& def, const std::vector<PortBinding>& ports, Diagnostics& diag) {
+void checkThresholds(const NodeDef& def, std::span<const PortBinding> ports, Diagnostics& diag) {
   const std::size_t n = def.children.size();
   for (const char* name : {"success_count", "failure_count"}) {
     const std::int64_t* v = intLiteral(ports, name);

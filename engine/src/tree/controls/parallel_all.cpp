@@ -66,8 +66,7 @@ class ParallelAll final : public TreeNode {
   std::int64_t failed_ = 0;
 };
 
-void checkMaxFailures(const NodeDef& def, const std::vector<PortBinding>& ports,
-                      Diagnostics& diag) {
+void checkMaxFailures(const NodeDef& def, std::span<const PortBinding> ports, Diagnostics& diag) {
   const std::size_t n = def.children.size();
   const std::int64_t* v = intLiteral(ports, "max_failures");
   if (v && effectiveThreshold(*v, n) > static_cast<std::int64_t>(n))

@@ -8,7 +8,7 @@ namespace libero {
 namespace {
 
 // BT.CPP's "one asynchronous child" load rule: at most one direct AsyncSequence child.
-void checkOneAsyncChild(const NodeDef& def, const std::vector<PortBinding>&, Diagnostics& diag) {
+void checkOneAsyncChild(const NodeDef& def, std::span<const PortBinding>, Diagnostics& diag) {
   const NodeDef* first = nullptr;
   for (const auto& c : def.children) {
     const bool async = c.tag == "AsyncSequence" ||
