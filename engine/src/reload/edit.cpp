@@ -220,6 +220,39 @@ std::shared_ptr<InstanceEdit> prepareEdit(std::shared_ptr<const EditPlan> plan, 
   return edit;  // what is left of `root` (fresh nodes the edit does not use) goes here
 }
 
+void warmPlan(const EditPlan& plan, const Program& from, WarmList& out) {
+  out.object(&plan);
+  out.items(plan.steps);
+  out.items(plan.replaces);
+  out.items(plan.grafts);
+  out.items(plan.adopts);
+  out.items(plan.orphans);
+  out.items(plan.order);
+  // Each old node named is checked against the fingerprint `from` has for it.
+  auto node = [&](const EditPlan::OldRef& r) {
+    const NodeInfo* const& info = from.nodes()[r.node];
+    out.object(&info);
+    out.object(&info->fingerprint);
+  };
+  for (const auto& r : plan.replaces) node(r.at);
+  for (const auto& g : plan.grafts) node(g.old);
+  for (const auto& a : plan.adopts) node(a.old);
+  for (const auto& r : plan.orphans) node(r);
+}
+
+void warmEdit(const InstanceEdit& edit, WarmList& out) {
+  // A fresh node: its first lines (the parts of Behavior the edit reads and writes).
+  auto fresh = [&](const Behavior* b) { out.add(b, sizeof(Behavior)); };
+  out.object(&edit);
+  out.items(edit.subtrees);
+  for (const auto& s : edit.subtrees) fresh(s.get());
+  out.items(edit.graftParents);
+  for (const Behavior* b : edit.graftParents) fresh(b);
+  out.items(edit.adopters);
+  for (const Behavior* b : edit.adopters) fresh(b);
+  out.add(edit.unused.data(), edit.unused.capacity() * sizeof(edit.unused[0]));
+}
+
 std::shared_ptr<const ProgramLineage> editedLineage(const EditPlan& plan,
                                                     const std::shared_ptr<const Program>& from,
                                                     const ProgramLineage& old) {

@@ -9,6 +9,8 @@
 #include <libero/behavior.hpp>
 #include <libero/program.hpp>
 
+#include "reload/warm.hpp"
+
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -75,6 +77,11 @@ struct InstanceEdit {
   std::vector<std::unique_ptr<Behavior>> unused;
 };
 std::shared_ptr<InstanceEdit> prepareEdit(std::shared_ptr<const EditPlan> plan, const Program& to);
+
+// What applyEdit reads of the plan (shared by the robots of a role) and of `from`'s node table,
+// and what it reads and writes of one robot's edit, for the swap to prefetch (warm.hpp).
+void warmPlan(const EditPlan& plan, const Program& from, WarmList& out);
+void warmEdit(const InstanceEdit& edit, WarmList& out);
 
 // The lineage of an instance of `from` (with lineage `old`) after `plan`.
 std::shared_ptr<const ProgramLineage> editedLineage(const EditPlan& plan,

@@ -92,6 +92,33 @@ void prepare(const ReloadJob& job, std::size_t i, const Program& program,
   }
 }
 
+// Every line of `r` the swap reads or writes (Reloader::apply, TeamRuntime::replaceProgram,
+// Agent::reloadProgram, applyEdit), listed once the result is complete and nothing moves.
+void warm(ReloadResult& r) {
+  WarmList& w = r.warm;
+  w.object(&r);
+  w.items(r.teams);
+  for (const TeamUpdate& u : r.teams) {
+    w.object(u.schema.get());
+    w.object(u.params.get());
+    w.items(u.schemaChanged);
+  }
+  w.object(r.job.get());
+  w.items(r.job->teams);
+  w.items(r.roles);
+  const EditPlan* plan = nullptr;
+  for (const RoleUpdate& ru : r.roles) {
+    w.items(ru.prepared);
+    for (const PreparedInstance& p : ru.prepared) {
+      if (!p.edit) continue;
+      if (p.edit->plan.get() != plan) warmPlan(*p.edit->plan, *r.job->running[ru.role], w);
+      plan = p.edit->plan.get();
+      warmEdit(*p.edit, w);
+    }
+  }
+  w.add(r.line.data(), r.line.capacity());
+}
+
 }  // namespace
 
 void describe(const Program& program, const RoleDef& def, std::vector<std::string>& files,
@@ -179,6 +206,7 @@ std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job) {
             : std::to_string(r->errors.size()) + " error(s); kept the running program of " + list;
   r->line = "libero: reload: " + r->message;
   r->line.reserve(r->line.size() + 32);
+  if (r->ok) warm(*r);
   r->buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

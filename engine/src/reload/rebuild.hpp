@@ -5,6 +5,8 @@
 #include <libero/agent.hpp>
 #include <libero/reloader.hpp>
 
+#include "reload/warm.hpp"
+
 #include <chrono>
 #include <memory>
 #include <string>
@@ -61,6 +63,7 @@ struct ReloadResult {
   double buildSeconds = 0;
   std::chrono::steady_clock::time_point seen;
   std::unique_ptr<ReloadJob> job;  // released with the result
+  WarmList warm;                   // what the swap touches of all the above (ok results)
 };
 
 // Always a result. Once applied, the worker releases it (docs/reload.md, "Threads").

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <sstream>
 #include <string_view>
 
@@ -167,6 +168,7 @@ bool Reloader::apply(std::ostream& log, std::string* message) {
   // reference to an old program, and fresh nodes the swap did not use.
   spent_ = std::move(result_);
   ReloadResult* r = spent_.get();
+  r->warm.prefetch();  // all at once, before the walk below reads them one after the other
   ready_ = false;
   if (r->nothing) {
     if (message) *message = "nothing to reload";
@@ -203,10 +205,13 @@ bool Reloader::apply(std::ostream& log, std::string* message) {
   stats_.lastSwapSeconds = std::chrono::duration<double>(end - start).count();
   stats_.lastLatencySeconds = std::chrono::duration<double>(end - r->seen).count();
   // Still the swap's cycle: formatted into room the worker reserved, written at once.
-  char latency[32] = " in ";
-  char* last = std::to_chars(latency + 4, latency + sizeof latency - 3,
-                             stats_.lastLatencySeconds * 1000, std::chars_format::fixed, 3)
-                   .ptr;
+  // Integer digits: a double's to_chars reads tables the loop thread never has in its cache
+  // (1-3 us measured at the swap).
+  const auto us = static_cast<std::uint64_t>(stats_.lastLatencySeconds * 1e6 + 0.5);
+  char latency[40] = " in ";
+  char* last = std::to_chars(latency + 4, latency + 24, us / 1000).ptr;
+  *last++ = '.';
+  for (std::uint64_t d = 100; d > 0; d /= 10) *last++ = static_cast<char>('0' + us / d % 10);
   last = std::copy_n(" ms", 3, last);
   const std::string_view in(latency, static_cast<std::size_t>(last - latency));
   r->line.append(in).push_back('\n');
