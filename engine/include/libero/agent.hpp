@@ -32,6 +32,9 @@ struct PreparedInstance {
   const Program* from = nullptr;
   std::shared_ptr<InstanceEdit> edit;
   std::shared_ptr<const ProgramLineage> fromLineage, lineage;  // before and after the edit
+  // The new program, a reference the worker took: the swap moves it in, and never writes the
+  // program's reference count (a line in the worker's cache; the lineage is moved likewise).
+  std::shared_ptr<const Program> program;
   // What the swap let go of, which may hold the last reference to a program: released off the
   // loop thread, with the reload's result (as the fresh nodes the edit did not use).
   std::shared_ptr<const Program> oldProgram;
@@ -54,7 +57,7 @@ class Agent {
   // Returns the number of nodes whose state was carried over.
   // With `prepared` made for the running instance, its edit is applied in place (the cost of
   // what changed); otherwise (or when it does not fit) the new instance is made and matched here.
-  std::size_t reloadProgram(std::shared_ptr<const Program> program,
+  std::size_t reloadProgram(const std::shared_ptr<const Program>& program,
                             const std::vector<std::string>& restartKinds = {},
                             PreparedInstance* prepared = nullptr);
 

@@ -69,7 +69,9 @@ class TeamRuntime {
   // Replaces a role's program (hot reload); robots playing it keep unchanged nodes' state,
   // except nodes of `restartKinds` (skills whose code changed). Returns the nodes kept.
   // `prepared` (optional) holds instances made ahead, used by the robots playing the role in turn.
-  std::size_t replaceProgram(const std::string& role, std::shared_ptr<const Program> program,
+  // On return `program` holds the role's previous program: swapped, not copied, so that the
+  // caller chooses where the last reference goes (the reloader: off the loop thread).
+  std::size_t replaceProgram(const std::string& role, std::shared_ptr<const Program>& program,
                              const std::vector<std::string>& restartKinds = {},
                              std::vector<PreparedInstance>* prepared = nullptr);
   // Replaces the tactics (hot reload): every robot gets a new composer (director state starts

@@ -81,6 +81,8 @@ class Reloader {
   bool request(bool all);
   void waitIdle();
   bool apply(std::ostream& log, std::string* message);
+  void warm();  // the hand-over: prefetches what apply will touch of a finished result
+  void record(ReloadResult& applied);  // the worker: its own view after a swap
 
   std::vector<TeamRuntime*> teams_;
   Stats stats_;
@@ -99,6 +101,7 @@ class Reloader {
   std::atomic<bool> ready_{false};
   bool busy_ = false, stop_ = false;
   std::chrono::steady_clock::time_point last_{};
+  bool warmed_ = false;  // loop thread: the finished result was handed over, apply is next
 
   std::mutex watchMutex_;  // the watcher: the worker's, and watchLuaSkill's
   std::unique_ptr<FileWatcher> watcher_;

@@ -72,17 +72,18 @@ void rolesParamsCheck(const TeamDef& def, const ParamTable& params, const Tactic
 
 // Every robot's swap of role `i` made ahead: an edit of its running instance (robots whose
 // instances have the same lineage share the edited lineage).
-void prepare(const ReloadJob& job, std::size_t i, const Program& program,
+void prepare(const ReloadJob& job, std::size_t i, const std::shared_ptr<const Program>& program,
              const std::vector<std::string>& restartKinds, std::vector<PreparedInstance>& out) {
   const std::shared_ptr<const Program>& from = job.running[i];
-  const std::shared_ptr<const EditPlan> plan = planEdit(*from, program, restartKinds);
+  const std::shared_ptr<const EditPlan> plan = planEdit(*from, *program, restartKinds);
   std::vector<std::pair<const ProgramLineage*, std::shared_ptr<const ProgramLineage>>> edited;
   for (std::size_t k = 0; k < job.players[i]; ++k) {
     PreparedInstance& p = out.emplace_back();
     p.from = from.get();
     const std::shared_ptr<const ProgramLineage>& before = job.lineages[i][k];
-    if (plan) p.edit = prepareEdit(plan, program);
+    if (plan) p.edit = prepareEdit(plan, *program);
     if (!p.edit) continue;  // the swap matches the whole new instance by path
+    p.program = program;
     p.fromLineage = before;
     auto same = std::find_if(edited.begin(), edited.end(),
                              [&](const auto& e) { return e.first == before.get(); });
@@ -186,13 +187,15 @@ std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job) {
       auto p = buildProgram(*u.registry, *u.schema, *u.params, docs, ru.def.main, r->errors);
       if (!p) continue;
       describe(*p, ru.def, ru.files, ru.kinds);
-      if (job->running[i]) prepare(*job, i, *p, r->restartKinds, ru.prepared);
       ru.program = holding(std::move(p), u.params, u.registry);
+      if (job->running[i]) prepare(*job, i, ru.program, r->restartKinds, ru.prepared);
       r->roles.push_back(std::move(ru));
     }
     if (!touched) continue;
     // The loop thread writes the team's schema only in apply, never while a job runs.
     u.schemaChanged = job->teams[t]->schema().changedIn(*u.schema);
+    u.schemaGrows = !u.schemaChanged.empty() || u.schema->size() > job->teams[t]->schema().size();
+    u.paramsGrow = u.params->size() > job->teams[t]->params().size();
     r->teams.push_back(std::move(u));
   }
   r->job = std::move(job);

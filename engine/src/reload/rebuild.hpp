@@ -40,6 +40,9 @@ struct TeamUpdate {
   std::shared_ptr<const Registry> registry;
   std::shared_ptr<const Tactics> tactics;  // null: the tactics file did not change
   std::vector<SlotId> schemaChanged;  // existing slots the build changed (BlackboardSchema::extend)
+  // Whether the copies differ from the team's tables at all: most edits declare nothing, and the
+  // swap then does not even call extend (its code is not in the loop thread's cache).
+  bool schemaGrows = false, paramsGrow = false;
 };
 
 struct RoleUpdate {

@@ -64,6 +64,7 @@ void Reloader::run() {
     if (stop_) return;
     std::unique_ptr<ReloadJob> job = std::move(job_);
     std::unique_ptr<ReloadResult> spent = std::move(spent_);
+    if (spent) record(*spent);
     lock.unlock();
     spent.reset();  // the last swap's leftovers: old programs, fresh nodes it did not use
     {
@@ -111,6 +112,22 @@ void Reloader::run() {
   }
 }
 
+// What the worker builds from (role definitions and files, registries, Lua skill ids) becomes
+// what the applied result built, when the worker takes its next job: nothing of it is the
+// robots', so the swap does not spend the loop thread's time on it. Swaps: what they held is
+// released with the result.
+void Reloader::record(ReloadResult& applied) {
+  if (applied.nothing || !applied.ok) return;  // apply swapped nothing in
+  for (TeamUpdate& u : applied.teams) std::swap(registries_[u.team], u.registry);
+  for (RoleUpdate& ru : applied.roles) {
+    Role& role = roles_[ru.role];
+    std::swap(role.def, ru.def);
+    std::swap(role.files, ru.files);
+    std::swap(role.kinds, ru.kinds);
+  }
+  std::swap(luaSkills_, applied.luaSkills);
+}
+
 bool Reloader::request(bool all) {
   std::lock_guard lock(mutex_);
   if (busy_ || ready_) return false;
@@ -133,7 +150,15 @@ void Reloader::waitIdle() {
   done_.wait(lock, [&] { return !busy_; });
 }
 
+// A finished result is swapped in one cycle after it is seen (docs/reload.md, "The swap"): the
+// worker wrote it, so it sits in the other core's cache; this cycle only asks for its lines
+// (warm), the next one applies it from this core's cache. One tick boundary for every robot
+// still: apply does the whole swap at once.
 bool Reloader::poll(std::ostream& log) {
+  if (ready_ && !warmed_) {
+    warm();
+    return false;
+  }
   if (ready_ && apply(log, nullptr)) return true;  // the next check waits for the next cycle
   auto now = std::chrono::steady_clock::now();
   if (std::chrono::duration<double>(now - last_).count() >= interval && request(false)) last_ = now;
@@ -159,6 +184,16 @@ bool Reloader::reloadAll(std::string& message) {
   return apply(log, &message);
 }
 
+void Reloader::warm() {
+  // ready_ was read (acquire): the worker is done with result_ and the members below until the
+  // next request, so no lock; the mutex and flags it wrote last are asked for too.
+  for (const char* at = reinterpret_cast<const char*>(&mutex_);
+       at < reinterpret_cast<const char*>(&last_); at += WarmList::kLine)
+    __builtin_prefetch(at, 1, 3);
+  result_->warm.prefetch();
+  warmed_ = true;
+}
+
 // The tick boundary: the copies become the team's tables (they only gained entries, so every
 // id in use stays valid), then each robot of a rebuilt role adopts the new program.
 bool Reloader::apply(std::ostream& log, std::string* message) {
@@ -168,7 +203,10 @@ bool Reloader::apply(std::ostream& log, std::string* message) {
   // reference to an old program, and fresh nodes the swap did not use.
   spent_ = std::move(result_);
   ReloadResult* r = spent_.get();
-  r->warm.prefetch();  // all at once, before the walk below reads them one after the other
+  // All at once, before the walk below reads them one after the other (poll asked for them in
+  // the cycle before; check() and reloadAll() come here at once).
+  if (!warmed_) r->warm.prefetch();
+  warmed_ = false;
   ready_ = false;
   if (r->nothing) {
     if (message) *message = "nothing to reload";
@@ -185,20 +223,16 @@ bool Reloader::apply(std::ostream& log, std::string* message) {
   stats_.lastKeptNodes = 0;
   for (TeamUpdate& u : r->teams) {
     TeamRuntime& team = *r->job->teams[u.team];
-    team.schema().extend(*u.schema, u.schemaChanged);  // the copies only gained entries
-    team.params().extend(*u.params);
-    std::swap(registries_[u.team], u.registry);  // the old one is released with the result
+    if (u.schemaGrows) team.schema().extend(*u.schema, u.schemaChanged);  // only gained entries
+    if (u.paramsGrow) team.params().extend(*u.params);
     if (u.tactics) team.replaceTactics(u.tactics);
   }
   for (RoleUpdate& ru : r->roles) {
-    Role& role = roles_[ru.role];
-    std::swap(role.def, ru.def);  // swaps: what they held is released with the result
-    std::swap(role.files, ru.files);
-    std::swap(role.kinds, ru.kinds);
+    const Role& role = roles_[ru.role];
+    // ru.program comes back as the previous program, released with the result.
     stats_.lastKeptNodes +=
         role.team->replaceProgram(role.key, ru.program, r->restartKinds, &ru.prepared);
   }
-  std::swap(luaSkills_, r->luaSkills);
   ++stats_.reloads;
   const auto end = std::chrono::steady_clock::now();
   stats_.lastBuildSeconds = r->buildSeconds;

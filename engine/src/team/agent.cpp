@@ -83,7 +83,7 @@ std::shared_ptr<const ProgramLineage> lineageOf(
 
 }  // namespace
 
-std::size_t Agent::reloadProgram(std::shared_ptr<const Program> program,
+std::size_t Agent::reloadProgram(const std::shared_ptr<const Program>& program,
                                  const std::vector<std::string>& restartKinds,
                                  PreparedInstance* prepared) {
   blackboard_.sync();
@@ -97,8 +97,8 @@ std::size_t Agent::reloadProgram(std::shared_ptr<const Program> program,
       // The old program and lineage may be the last references to programs: released with the
       // prepared instance, off the loop thread.
       prepared->oldProgram = std::move(program_);
-      prepared->oldLineage = std::exchange(lineage_, prepared->lineage);
-      program_ = std::move(program);
+      prepared->oldLineage = std::exchange(lineage_, std::move(prepared->lineage));
+      program_ = prepared->program == program ? std::move(prepared->program) : program;
       return *kept;
     }
   }
@@ -106,7 +106,7 @@ std::size_t Agent::reloadProgram(std::shared_ptr<const Program> program,
   const std::size_t kept = root_ ? adoptUnchanged(*root_, *fresh, ctx, restartKinds).kept : 0;
   std::vector<std::shared_ptr<const Program>> candidates = lineage_->older;
   if (program_) candidates.push_back(std::move(program_));
-  program_ = std::move(program);
+  program_ = program;
   root_ = std::move(fresh);
   lineage_ = lineageOf(*root_, *program_, std::move(candidates));
   return kept;

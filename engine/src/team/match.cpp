@@ -103,16 +103,16 @@ void TeamRuntime::applyPendingRoles() {
   }
 }
 
-std::size_t TeamRuntime::replaceProgram(const std::string& role, std::shared_ptr<const Program> program,
+std::size_t TeamRuntime::replaceProgram(const std::string& role, std::shared_ptr<const Program>& program,
                                         const std::vector<std::string>& restartKinds,
                                         std::vector<PreparedInstance>* prepared) {
-  programs_[role] = program;
   std::size_t kept = 0, next = 0;
   for (auto& r : robots_) {
     if (r.role != role) continue;
     PreparedInstance* p = prepared && next < prepared->size() ? &(*prepared)[next++] : nullptr;
     kept += r.agent->reloadProgram(program, restartKinds, p);
   }
+  std::swap(programs_[role], program);
   return kept;
 }
 
