@@ -47,6 +47,9 @@ class Reloader {
   // (true when programs or tactics were replaced; errors and messages go to `log`) and asks the
   // worker to check the files when `interval` has passed.
   bool poll(std::ostream& log);
+  // A finished result waits for poll: the first poll that sees it hands it over (prefetches what
+  // the swap touches, docs/reload.md "The swap"), the next one swaps it in.
+  bool pending() const { return ready_; }
   // Checks now and waits for the build (tests, benchmarks), then swaps like poll.
   bool check(std::ostream& log);
   // Rebuilds every role and tactics file now, changed or not, and waits (the control

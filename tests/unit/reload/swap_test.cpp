@@ -1,6 +1,7 @@
 // The reloader's swap as a match sees it: the worker prepares an edit of every robot's running
 // instance, the loop thread applies it between two ticks; untouched nodes keep their objects,
 // the team's tables grow by what the new program declared.
+#include <libero/loader.hpp>
 #include <libero/match.hpp>
 #include <libero/reloader.hpp>
 
@@ -9,7 +10,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <sstream>
+#include <thread>
 
 using namespace libero;
 using namespace libero::test;
@@ -80,6 +83,51 @@ TEST_CASE("reloader: every robot's instance is edited in place; untouched nodes 
   CHECK(t.f.journal.count("start:E") == 3);
   CHECK(t.f.journal.count("check:c9") == 3);
   CHECK(log.str().find("libero: reload: reloaded big in ") != std::string::npos);
+}
+
+TEST_CASE(
+    "reloader: poll hands a finished result over, then swaps it in for every robot at "
+    "the next tick boundary",
+    "[reload]") {
+  Team t(3);
+  Reloader reloader({t.team.get()});
+  reloader.interval = 0;
+  t.tick(0.0);
+  const std::shared_ptr<const Program> old = t.team->program("big");
+  t.files.write("big.xml", tree(R"(<Act name="E" value="2"/>)"));
+  std::ostringstream log;
+  CHECK_FALSE(reloader.poll(log));  // asks the worker to check the files
+  for (int waited = 0; !reloader.pending() && waited < 10000; ++waited)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE(reloader.pending());
+  CHECK_FALSE(reloader.poll(log));  // the hand-over: nothing changes yet
+  for (auto& r : t.team->robots()) CHECK(r.agent->program() == old);
+  CHECK(t.team->program("big") == old);
+  t.tick(0.1);
+  CHECK(reloader.poll(log));  // the swap, for every robot of the role at once
+  CHECK_FALSE(reloader.pending());
+  const std::shared_ptr<const Program> now = t.team->program("big");
+  CHECK(now != old);
+  for (auto& r : t.team->robots()) CHECK(r.agent->program() == now);
+  CHECK(reloader.stats().reloads == 1);
+}
+
+TEST_CASE(
+    "team: replacing a role's program hands the previous one back, and every robot of "
+    "the role runs the new one",
+    "[reload]") {
+  Team t(2);
+  const std::shared_ptr<const Program> old = t.team->program("big");
+  Diagnostics diag;
+  const Document doc = readXml(tree(R"(<Act name="E" value="3"/>)"), "next.xml", diag);
+  const std::shared_ptr<const Program> next =
+      buildProgram(t.f.registry, t.team->schema(), t.team->params(), {doc}, "", diag);
+  REQUIRE(next);
+  std::shared_ptr<const Program> handed = next;
+  t.team->replaceProgram("big", handed);
+  CHECK(handed == old);
+  CHECK(t.team->program("big") == next);
+  for (auto& r : t.team->robots()) CHECK(r.agent->program() == next);
 }
 
 TEST_CASE("reloader: a reload that declares new keys grows the team's schema with them",
