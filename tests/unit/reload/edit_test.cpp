@@ -306,3 +306,16 @@ TEST_CASE("reload: an edit inside a grafted subtree is made before the subtree m
   CHECK(f.journal.count("run:E") == 1);
   CHECK(f.journal.count("start:E") == 0);
 }
+
+TEST_CASE("reload: the swap's warm list names every cache line a range touches, and no other",
+          "[reload]") {
+  alignas(64) char buffer[256] = {};
+  WarmList w;
+  w.add(buffer + 60, 10);  // crosses a line boundary
+  CHECK(w.size() == 2);
+  w.add(buffer + 128, 64);  // exactly one line
+  CHECK(w.size() == 3);
+  w.add(nullptr, 64);  // an empty vector's data
+  w.add(buffer, 0);
+  CHECK(w.size() == 3);
+}
