@@ -5,6 +5,8 @@
 #include <libero/agent.hpp>
 #include <libero/reloader.hpp>
 
+#include "reload/warm.hpp"
+
 #include <chrono>
 #include <memory>
 #include <string>
@@ -38,6 +40,9 @@ struct TeamUpdate {
   std::shared_ptr<const Registry> registry;
   std::shared_ptr<const Tactics> tactics;  // null: the tactics file did not change
   std::vector<SlotId> schemaChanged;  // existing slots the build changed (BlackboardSchema::extend)
+  // Whether the copies differ from the team's tables at all: most edits declare nothing, and the
+  // swap then does not even call extend (its code is not in the loop thread's cache).
+  bool schemaGrows = false, paramsGrow = false;
 };
 
 struct RoleUpdate {
@@ -61,6 +66,7 @@ struct ReloadResult {
   double buildSeconds = 0;
   std::chrono::steady_clock::time_point seen;
   std::unique_ptr<ReloadJob> job;  // released with the result
+  WarmList warm;                   // what the swap touches of all the above (ok results)
 };
 
 // Always a result. Once applied, the worker releases it (docs/reload.md, "Threads").
