@@ -112,15 +112,15 @@ BENCHMARK(BM_CycleNormal)->Unit(benchmark::kMicrosecond);
 // One iteration is one reload as the match loop sees it: edit the file, then run cycles
 // (poll + five ticks) until the worker's program is live. The loop thread's CPU time of every
 // cycle is measured; counters: the mean normal cycle (the cycles before the swap but the last
-// one), the cycle that swapped, the cycle just before it (where poll hands the finished result
-// over: it prefetches what the swap touches), the longest cycle of the reload, the longest cycle
-// while the worker built, and ratios to the normal cycle.
+// one), the cycle that swapped, the cycle just before it (the one in which the worker finishes),
+// the longest cycle of the reload, the longest cycle while the worker built, and ratios to the
+// normal cycle.
 void BM_CycleDuringReload(benchmark::State& state) {
   Setup s;
   Reloader reloader({s.team.get()});
   reloader.interval = 0;
   std::ostringstream log;
-  double t = 0, normal = 0, swapCycle = 0, handover = 0, longest = 0, longestOther = 0;
+  double t = 0, normal = 0, swapCycle = 0, beforeSwap = 0, longest = 0, longestOther = 0;
   long normalCycles = 0;
   for (auto _ : state) {
     s.edit();
@@ -133,7 +133,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
       worst = std::max(worst, c);
       if (swapped) {
         swapCycle += c;
-        handover += last;  // counted as a normal cycle below: taken back out
+        beforeSwap += last;  // counted as a normal cycle below: taken back out
         normal -= last;
         --normalCycles;
         break;
@@ -151,11 +151,11 @@ void BM_CycleDuringReload(benchmark::State& state) {
   state.counters["swap_cycle_us"] = 1e6 * swapCycle / n;
   state.counters["longest_us"] = 1e6 * longest;
   state.counters["longest_build_cycle_us"] = 1e6 * longestOther;  // while the worker builds
-  state.counters["handover_cycle_us"] = 1e6 * handover / n;
+  state.counters["before_swap_cycle_us"] = 1e6 * beforeSwap / n;
   state.counters["swap_ratio"] = swapCycle / n / mean;
-  state.counters["handover_ratio"] = handover / n / mean;
+  state.counters["before_swap_ratio"] = beforeSwap / n / mean;
   state.counters["longest_ratio"] = longest / mean;
-  state.counters["cycles_per_reload"] = static_cast<double>(normalCycles) / n + 2;
+  state.counters["cycles_per_reload"] = static_cast<double>(normalCycles) / n + 2;  // and those two
 }
 BENCHMARK(BM_CycleDuringReload)->Unit(benchmark::kMillisecond);
 

@@ -47,8 +47,7 @@ class Reloader {
   // (true when programs or tactics were replaced; errors and messages go to `log`) and asks the
   // worker to check the files when `interval` has passed.
   bool poll(std::ostream& log);
-  // A finished result waits for poll: the first poll that sees it hands it over (prefetches what
-  // the swap touches, docs/reload.md "The swap"), the next one swaps it in.
+  // A finished result waits for the next poll, which swaps it in.
   bool pending() const { return ready_; }
   // Checks now and waits for the build (tests, benchmarks), then swaps like poll.
   bool check(std::ostream& log);
@@ -84,7 +83,6 @@ class Reloader {
   bool request(bool all);
   void waitIdle();
   bool apply(std::ostream& log, std::string* message);
-  void warm();  // the hand-over: prefetches what apply will touch of a finished result
   void record(ReloadResult& applied);  // the worker: its own view after a swap
 
   std::vector<TeamRuntime*> teams_;
@@ -104,7 +102,6 @@ class Reloader {
   std::atomic<bool> ready_{false};
   bool busy_ = false, stop_ = false;
   std::chrono::steady_clock::time_point last_{};
-  bool warmed_ = false;  // loop thread: the finished result was handed over, apply is next
 
   std::mutex watchMutex_;  // the watcher: the worker's, and watchLuaSkill's
   std::unique_ptr<FileWatcher> watcher_;

@@ -150,15 +150,7 @@ void Reloader::waitIdle() {
   done_.wait(lock, [&] { return !busy_; });
 }
 
-// A finished result is swapped in one cycle after it is seen (docs/reload.md, "The swap"): the
-// worker wrote it, so it sits in the other core's cache; this cycle only asks for its lines
-// (warm), the next one applies it from this core's cache. One tick boundary for every robot
-// still: apply does the whole swap at once.
 bool Reloader::poll(std::ostream& log) {
-  if (ready_ && !warmed_) {
-    warm();
-    return false;
-  }
   if (ready_ && apply(log, nullptr)) return true;  // the next check waits for the next cycle
   auto now = std::chrono::steady_clock::now();
   if (std::chrono::duration<double>(now - last_).count() >= interval && request(false)) last_ = now;
@@ -184,16 +176,6 @@ bool Reloader::reloadAll(std::string& message) {
   return apply(log, &message);
 }
 
-void Reloader::warm() {
-  // ready_ was read (acquire): the worker is done with result_ and the members below until the
-  // next request, so no lock; the mutex and flags it wrote last are asked for too.
-  for (const char* at = reinterpret_cast<const char*>(&mutex_);
-       at < reinterpret_cast<const char*>(&last_); at += WarmList::kLine)
-    __builtin_prefetch(at, 1, 3);
-  result_->warm.prefetch();
-  warmed_ = true;
-}
-
 // The tick boundary: the copies become the team's tables (they only gained entries, so every
 // id in use stays valid), then each robot of a rebuilt role adopts the new program.
 bool Reloader::apply(std::ostream& log, std::string* message) {
@@ -203,10 +185,9 @@ bool Reloader::apply(std::ostream& log, std::string* message) {
   // reference to an old program, and fresh nodes the swap did not use.
   spent_ = std::move(result_);
   ReloadResult* r = spent_.get();
-  // All at once, before the walk below reads them one after the other (poll asked for them in
-  // the cycle before; check() and reloadAll() come here at once).
-  if (!warmed_) r->warm.prefetch();
-  warmed_ = false;
+  // The lines the worker wrote that the swap reads, asked for all at once: their transfers from
+  // the other core overlap instead of waiting one after the other (docs/reload.md, "The swap").
+  r->warm.prefetch();
   ready_ = false;
   if (r->nothing) {
     if (message) *message = "nothing to reload";

@@ -86,8 +86,8 @@ TEST_CASE("reloader: every robot's instance is edited in place; untouched nodes 
 }
 
 TEST_CASE(
-    "reloader: poll hands a finished result over, then swaps it in for every robot at "
-    "the next tick boundary",
+    "reloader: the first poll after the worker finished swaps the result in for every robot "
+    "at that tick boundary",
     "[reload]") {
   Team t(3);
   Reloader reloader({t.team.get()});
@@ -100,10 +100,8 @@ TEST_CASE(
   for (int waited = 0; !reloader.pending() && waited < 10000; ++waited)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   REQUIRE(reloader.pending());
-  CHECK_FALSE(reloader.poll(log));  // the hand-over: nothing changes yet
-  for (auto& r : t.team->robots()) CHECK(r.agent->program() == old);
+  for (auto& r : t.team->robots()) CHECK(r.agent->program() == old);  // until a poll
   CHECK(t.team->program("big") == old);
-  t.tick(0.1);
   CHECK(reloader.poll(log));  // the swap, for every robot of the role at once
   CHECK_FALSE(reloader.pending());
   const std::shared_ptr<const Program> now = t.team->program("big");
