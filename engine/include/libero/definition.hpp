@@ -39,6 +39,9 @@ struct Document {
   std::vector<AttributeDef> rootAttributes;  // other attributes of <root> (not BTCPP_format), kept for round trips
   std::vector<AttributeDef> includes;  // value = the path as written, where = the include element
   std::vector<NodeDef> definitions;
+  // Attribute values that are blackboard references (`{key}`), counted by the reader: about the
+  // number of slots a build of the document may add, which the builder reserves up front.
+  std::size_t references = 0;
 };
 
 }  // namespace libero

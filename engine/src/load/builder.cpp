@@ -51,15 +51,6 @@ std::uint64_t mix(std::uint64_t h, std::string_view s) {
   return mix(h, s.size());
 }
 
-// How many attributes of an element and its descendants name a blackboard entry: about the
-// number of slots a build may add, reserved up front (a 10,000-node tree adds 18,000).
-std::size_t countReferences(const NodeDef& def) {
-  std::size_t n = 0;
-  for (const auto& a : def.attributes) n += !a.value.empty() && a.value.front() == '{';
-  for (const auto& c : def.children) n += countReferences(c);
-  return n;
-}
-
 }  // namespace
 
 bool isHookAttribute(std::string_view name) {
@@ -143,7 +134,7 @@ const NodeDef* Builder::definition(const std::string& id) const {
 void Builder::addDocuments(const std::vector<Document>& docs) {
   std::size_t references = 0;
   for (const auto& doc : docs)
-    for (const auto& def : doc.definitions) references += countReferences(def);
+    references += doc.references;  // a 10,000-node tree adds 18,000 slots
   schema_.reserve(references);
   firstUse_.reserve(schema_.size() + references);
   referenced_.reserve(schema_.size() + references);

@@ -70,6 +70,7 @@ class XmlReader {
       }
       element(n, 1, doc.definitions.emplace_back());
     }
+    doc.references = references_;
     return doc;
   }
 
@@ -96,6 +97,7 @@ class XmlReader {
       const char* name = a.name();
       attribute.name = name;
       attribute.value = a.value();
+      references_ += attribute.value.starts_with('{');
       attribute.where = pos_.at(offsetOf(name));
     }
     for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling())
@@ -128,6 +130,7 @@ class XmlReader {
   std::string buffer_;  // parsed in place: pugixml writes terminators and decoded values into it
   TextPosition pos_;
   Diagnostics& diag_;
+  std::size_t references_ = 0;  // see Document::references
 };
 
 }  // namespace

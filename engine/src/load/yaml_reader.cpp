@@ -54,6 +54,7 @@ class YamlReader {
                   "a definition file holds one YAML document, found " + std::to_string(all.size()));
     }
     topLevel(all.front(), doc);
+    doc.references = references_;
     return doc;
   }
 
@@ -238,8 +239,10 @@ class YamlReader {
                   "first given at " + def.attribute(name)->where.str());
       return;
     }
-    if (auto s = scalar(v, "attribute '" + name + "'"))
+    if (auto s = scalar(v, "attribute '" + name + "'")) {
+      references_ += s->starts_with('{');
       def.attributes.push_back({name, *s, at(k.Mark())});
+    }
   }
 
   // A value kept as text exactly as written. An unquoted `{key}` parses as a map with one
@@ -266,6 +269,7 @@ class YamlReader {
   const std::string& path_;
   TextPosition pos_;
   Diagnostics& diag_;
+  std::size_t references_ = 0;  // see Document::references
 };
 
 }  // namespace

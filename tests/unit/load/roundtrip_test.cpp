@@ -81,6 +81,7 @@ void xmlRoundTrip(const std::string& xml) {
   Document d2 = readYaml(yaml, "a.yaml", diag);
   REQUIRE(diag.str() == "");
   CHECK(dump(d2) == dump(d1));
+  CHECK(d2.references == d1.references);  // both readers count {key} values alike
   Document d3 = readXml(toXml(d2), "b.xml", diag);
   REQUIRE(diag.str() == "");
   CHECK(dump(d3) == dump(d1));
@@ -91,6 +92,14 @@ void xmlRoundTrip(const std::string& xml) {
 TEST_CASE("XML to YAML to XML keeps a tree file with subtrees, remaps, hooks and a model",
           "[load][roundtrip]") {
   xmlRoundTrip(kStriker);
+}
+
+TEST_CASE("The readers count the blackboard references a build may declare", "[load][roundtrip]") {
+  Diagnostics diag;
+  // {ball}, {goal}, {=} and the model's default {goal}; not the literals or the scripts.
+  CHECK(readXml(kStriker, "a.xml", diag).references == 4);
+  CHECK(readYaml(toYaml(readXml(kStriker, "a.xml", diag)), "a.yaml", diag).references == 4);
+  CHECK(diag.str() == "");
 }
 
 TEST_CASE("XML to YAML to XML keeps generic element trees (state machines, arbitrators)",
