@@ -112,20 +112,24 @@ BENCHMARK(BM_CycleNormal)->Unit(benchmark::kMicrosecond);
 // One iteration is one reload as the match loop sees it: edit the file, then run cycles
 // (poll + five ticks) until the worker's program is live. The loop thread's CPU time of every
 // cycle is measured; counters: the mean normal cycle (the cycles before the swap but the last
-// one), the cycle that swapped, the cycle just before it (the one in which the worker finishes),
-// the longest cycle of the reload, the longest cycle while the worker built, and ratios to the
-// normal cycle.
+// one and the first), the cycle that swapped, the cycle just before it (the one in which the
+// worker finishes), the cycle just after the last swap (the first of an iteration: it writes the
+// swap's log line), the longest cycle of the reload, the longest cycle while the worker built,
+// and ratios to the normal cycle.
 void BM_CycleDuringReload(benchmark::State& state) {
   Setup s;
   Reloader reloader({s.team.get()});
   reloader.interval = 0;
   std::ostringstream log;
   double t = 0, normal = 0, swapCycle = 0, beforeSwap = 0, longest = 0, longestOther = 0;
-  long normalCycles = 0;
+  double afterSwap = 0;
+  long normalCycles = 0, afterSwaps = 0;
+  bool swappedBefore = false;
   for (auto _ : state) {
     s.edit();
     double worst = 0, last = 0;
-    for (;;) {
+    bool lastNormal = false;
+    for (bool first = true;; first = false) {
       const double c0 = threadCpuSeconds();
       const bool swapped = reloader.poll(log);
       s.tick(t += 1.0 / 30);
@@ -133,13 +137,22 @@ void BM_CycleDuringReload(benchmark::State& state) {
       worst = std::max(worst, c);
       if (swapped) {
         swapCycle += c;
-        beforeSwap += last;  // counted as a normal cycle below: taken back out
-        normal -= last;
-        --normalCycles;
+        beforeSwap += last;
+        if (lastNormal) {  // counted as a normal cycle below: taken back out
+          normal -= last;
+          --normalCycles;
+        }
+        swappedBefore = true;
         break;
       }
-      normal += c;
       last = c;
+      lastNormal = !(first && swappedBefore);
+      if (!lastNormal) {
+        afterSwap += c;
+        ++afterSwaps;
+        continue;
+      }
+      normal += c;
       ++normalCycles;
       longestOther = std::max(longestOther, c);
     }
@@ -154,8 +167,12 @@ void BM_CycleDuringReload(benchmark::State& state) {
   state.counters["before_swap_cycle_us"] = 1e6 * beforeSwap / n;
   state.counters["swap_ratio"] = swapCycle / n / mean;
   state.counters["before_swap_ratio"] = beforeSwap / n / mean;
+  const double after = afterSwap / static_cast<double>(std::max(1L, afterSwaps));
+  state.counters["after_swap_cycle_us"] = 1e6 * after;
+  state.counters["after_swap_ratio"] = after / mean;
   state.counters["longest_ratio"] = longest / mean;
-  state.counters["cycles_per_reload"] = static_cast<double>(normalCycles) / n + 2;  // and those two
+  state.counters["cycles_per_reload"] =
+      static_cast<double>(normalCycles + afterSwaps) / n + 2;  // and those two
 }
 BENCHMARK(BM_CycleDuringReload)->Unit(benchmark::kMillisecond);
 

@@ -44,12 +44,14 @@ class Reloader {
   bool watchLuaSkill(const std::string& path, Diagnostics& diag);
 
   // Loop thread, between cycles; never blocks on a build. Swaps in a result the worker finished
-  // (true when programs or tactics were replaced; errors and messages go to `log`) and asks the
-  // worker to check the files when `interval` has passed.
+  // (true when programs or tactics were replaced; errors go to `log` at once, the line that
+  // says what was reloaded at the next poll: writing it is not the swap's cycle's work) and asks
+  // the worker to check the files when `interval` has passed.
   bool poll(std::ostream& log);
   // A finished result waits for the next poll, which swaps it in.
   bool pending() const { return ready_; }
-  // Checks now and waits for the build (tests, benchmarks), then swaps like poll.
+  // Checks now and waits for the build (tests, benchmarks), then swaps like poll; the log line
+  // of its swap is written before it returns.
   bool check(std::ostream& log);
   // Rebuilds every role and tactics file now, changed or not, and waits (the control
   // channel's `reload`).
@@ -84,10 +86,12 @@ class Reloader {
   void waitIdle();
   bool apply(std::ostream& log, std::string* message);
   void record(ReloadResult& applied);  // the worker: its own view after a swap
+  void writeLog(std::ostream& log);    // the last swap's line, if not written yet
 
   std::vector<TeamRuntime*> teams_;
   Stats stats_;
   Diagnostics lastErrors_;
+  std::string unwritten_;  // the last swap's log line, until the next poll writes it
 
   std::mutex mutex_;  // everything below, between the loop thread and the worker
   std::condition_variable wake_, done_;

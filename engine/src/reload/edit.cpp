@@ -228,6 +228,7 @@ void warmPlan(const EditPlan& plan, const Program& from, WarmList& out) {
   out.items(plan.adopts);
   out.items(plan.orphans);
   out.items(plan.order);
+  out.object(&from);  // its node table's bounds
   // Each old node named is checked against the fingerprint `from` has for it.
   auto node = [&](const EditPlan::OldRef& r) {
     const NodeInfo* const& info = from.nodes()[r.node];

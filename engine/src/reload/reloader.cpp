@@ -104,6 +104,9 @@ void Reloader::run() {
           for (const auto& f : ru.files) watcher_->add(f);
       }
       lock.lock();
+      // This thread's view of the roles the swap names, last written here (record).
+      if (result->ok)
+        for (const auto& ru : result->roles) result->warm.object(&roles_[ru.role]);
     }
     result_ = std::move(result);
     busy_ = false;
@@ -151,6 +154,7 @@ void Reloader::waitIdle() {
 }
 
 bool Reloader::poll(std::ostream& log) {
+  writeLog(log);                                   // the last swap's line
   if (ready_ && apply(log, nullptr)) return true;  // the next check waits for the next cycle
   auto now = std::chrono::steady_clock::now();
   if (std::chrono::duration<double>(now - last_).count() >= interval && request(false)) last_ = now;
@@ -159,11 +163,14 @@ bool Reloader::poll(std::ostream& log) {
 
 bool Reloader::check(std::ostream& log) {
   waitIdle();
+  writeLog(log);
   const bool pending = ready_ && apply(log, nullptr);  // a build poll() started
+  writeLog(log);
   request(false);
   waitIdle();
   last_ = std::chrono::steady_clock::now();
   const bool now = ready_ && apply(log, nullptr);
+  writeLog(log);
   return pending || now;
 }
 
@@ -173,7 +180,15 @@ bool Reloader::reloadAll(std::string& message) {
   if (ready_) apply(log, nullptr);
   request(true);
   waitIdle();
-  return apply(log, &message);
+  const bool swapped = apply(log, &message);
+  writeLog(log);  // the message says it all
+  return swapped;
+}
+
+void Reloader::writeLog(std::ostream& log) {
+  if (unwritten_.empty()) return;
+  log.write(unwritten_.data(), static_cast<std::streamsize>(unwritten_.size()));
+  unwritten_.clear();  // keeps its room, for the next swap to hand to the worker
 }
 
 // The tick boundary: the copies become the team's tables (they only gained entries, so every
@@ -219,9 +234,8 @@ bool Reloader::apply(std::ostream& log, std::string* message) {
   stats_.lastBuildSeconds = r->buildSeconds;
   stats_.lastSwapSeconds = std::chrono::duration<double>(end - start).count();
   stats_.lastLatencySeconds = std::chrono::duration<double>(end - r->seen).count();
-  // Still the swap's cycle: formatted into room the worker reserved, written at once.
-  // Integer digits: a double's to_chars reads tables the loop thread never has in its cache
-  // (1-3 us measured at the swap).
+  // Formatted into room the worker reserved. Integer digits: a double's to_chars reads tables
+  // the loop thread never has in its cache (1-3 us measured at the swap).
   const auto us = static_cast<std::uint64_t>(stats_.lastLatencySeconds * 1e6 + 0.5);
   char latency[40] = " in ";
   char* last = std::to_chars(latency + 4, latency + 24, us / 1000).ptr;
@@ -230,7 +244,10 @@ bool Reloader::apply(std::ostream& log, std::string* message) {
   last = std::copy_n(" ms", 3, last);
   const std::string_view in(latency, static_cast<std::size_t>(last - latency));
   r->line.append(in).push_back('\n');
-  log.write(r->line.data(), static_cast<std::streamsize>(r->line.size()));
+  // Written by the next poll, a cycle later: the programs are live now, and writing to the
+  // stream here (its code and buffer cold on the loop thread) was 1-1.3 us of the swap,
+  // measured. The buffer it replaces goes with the result, released by the worker.
+  std::swap(unwritten_, r->line);
   if (message) *message = r->message + std::string(in);
   return true;
 }

@@ -111,6 +111,32 @@ TEST_CASE(
 }
 
 TEST_CASE(
+    "reloader: the line saying what a poll swapped in is written by the next poll, not in the "
+    "swap's cycle",
+    "[reload]") {
+  Team t(2);
+  Reloader reloader({t.team.get()});
+  reloader.interval = 0;
+  t.tick(0.0);
+  t.files.write("big.xml", tree(R"(<Act name="E" value="2"/>)"));
+  std::ostringstream log;
+  CHECK_FALSE(reloader.poll(log));  // asks the worker to check the files
+  for (int waited = 0; !reloader.pending() && waited < 10000; ++waited)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE(reloader.pending());
+  REQUIRE(reloader.poll(log));  // the swap
+  CHECK(log.str().empty());
+  t.tick(0.1);
+  reloader.poll(log);
+  CHECK(log.str().find("libero: reload: reloaded big in ") == 0);
+  CHECK(log.str().back() == '\n');
+  const std::string once = log.str();
+  reloader.poll(log);  // written once
+  CHECK(log.str().substr(0, once.size()) == once);
+  CHECK(log.str().find("reloaded big", once.size()) == std::string::npos);
+}
+
+TEST_CASE(
     "team: replacing a role's program hands the previous one back, and every robot of "
     "the role runs the new one",
     "[reload]") {
