@@ -178,6 +178,7 @@ bool Reloader::reloadAll(std::string& message) {
   std::ostringstream log;
   waitIdle();
   if (ready_) apply(log, nullptr);
+  writeLog(log);
   request(true);
   waitIdle();
   const bool swapped = apply(log, &message);
