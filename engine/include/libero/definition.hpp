@@ -33,10 +33,11 @@ struct NodeDef {
 // `<Arbitrator ID>`, a `<TreeNodesModel>`), includes and main tree.
 struct Document {
   std::string path;
-  std::string format;      // "xml" or "yaml"
-  std::string mainTree;    // main_tree_to_execute, may be empty
+  std::string format;    // "xml" or "yaml"
+  std::string mainTree;  // main_tree_to_execute, may be empty
   SourceLocation mainTreeWhere;
-  std::vector<AttributeDef> rootAttributes;  // other attributes of <root> (not BTCPP_format), kept for round trips
+  std::vector<AttributeDef>
+      rootAttributes;  // other attributes of <root> (not BTCPP_format), kept for round trips
   std::vector<AttributeDef> includes;  // value = the path as written, where = the include element
   std::vector<NodeDef> definitions;
   // Attribute values that are blackboard references (`{key}`), counted by the reader: about the

@@ -85,21 +85,35 @@ TEST_CASE("reloader: every robot's instance is edited in place; untouched nodes 
   CHECK(log.str().find("libero: reload: reloaded big in ") != std::string::npos);
 }
 
+namespace {
+// A team of `robots` that has ticked once, and whose file got an edit the worker has built:
+// the result waits for a poll.
+struct EditedTeam {
+  Team t;
+  Reloader reloader{{t.team.get()}};
+  std::ostringstream log;
+  explicit EditedTeam(int robots) : t(robots) {
+    reloader.interval = 0;
+    t.tick(0.0);
+  }
+  void awaitResult() {
+    t.files.write("big.xml", tree(R"(<Act name="E" value="2"/>)"));
+    CHECK_FALSE(reloader.poll(log));  // asks the worker to check the files
+    for (int waited = 0; !reloader.pending() && waited < 10000; ++waited)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    REQUIRE(reloader.pending());
+  }
+};
+}  // namespace
+
 TEST_CASE(
     "reloader: the first poll after the worker finished swaps the result in for every robot "
     "at that tick boundary",
     "[reload]") {
-  Team t(3);
-  Reloader reloader({t.team.get()});
-  reloader.interval = 0;
-  t.tick(0.0);
+  EditedTeam e(3);
+  auto& [t, reloader, log] = e;
   const std::shared_ptr<const Program> old = t.team->program("big");
-  t.files.write("big.xml", tree(R"(<Act name="E" value="2"/>)"));
-  std::ostringstream log;
-  CHECK_FALSE(reloader.poll(log));  // asks the worker to check the files
-  for (int waited = 0; !reloader.pending() && waited < 10000; ++waited)
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  REQUIRE(reloader.pending());
+  e.awaitResult();
   for (auto& r : t.team->robots()) CHECK(r.agent->program() == old);  // until a poll
   CHECK(t.team->program("big") == old);
   CHECK(reloader.poll(log));  // the swap, for every robot of the role at once
@@ -114,16 +128,9 @@ TEST_CASE(
     "reloader: the line saying what a poll swapped in is written by the next poll, not in the "
     "swap's cycle",
     "[reload]") {
-  Team t(2);
-  Reloader reloader({t.team.get()});
-  reloader.interval = 0;
-  t.tick(0.0);
-  t.files.write("big.xml", tree(R"(<Act name="E" value="2"/>)"));
-  std::ostringstream log;
-  CHECK_FALSE(reloader.poll(log));  // asks the worker to check the files
-  for (int waited = 0; !reloader.pending() && waited < 10000; ++waited)
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  REQUIRE(reloader.pending());
+  EditedTeam e(2);
+  auto& [t, reloader, log] = e;
+  e.awaitResult();
   REQUIRE(reloader.poll(log));  // the swap
   CHECK(log.str().empty());
   t.tick(0.1);
