@@ -7,9 +7,9 @@
 #include <libero/trace.hpp>
 
 #include "cli/scripted_world.hpp"
-#include "fsm/activation_graph.hpp"
 #include "cli/session.hpp"
 #include "command.hpp"
+#include "fsm/activation_graph.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -23,22 +23,23 @@ namespace {
 class ChangeLog final : public TraceSink {
  public:
   void status(const NodeInfo& node, Status from, Status to) override {
-    lines.push_back("    " + node.path + ": " + std::string(toString(from)) + " -> " +
+    lines.push_back("    " + std::string(node.path) + ": " + std::string(toString(from)) + " -> " +
                     std::string(toString(to)));
   }
   void transition(const NodeInfo& option, std::string_view from, std::string_view to,
                   std::string_view reason) override {
-    lines.push_back("    " + option.path + ": state " + std::string(from) + " -> " +
+    lines.push_back("    " + std::string(option.path) + ": state " + std::string(from) + " -> " +
                     std::string(to) + (reason.empty() ? "" : "  (" + std::string(reason) + ")"));
   }
   void intention(const NodeInfo& arb, std::string_view from, std::string_view to,
                  std::string_view reason) override {
-    lines.push_back("    " + arb.path + ": intention " + std::string(from.empty() ? "-" : from) +
-                    " -> " + std::string(to.empty() ? "-" : to) +
+    lines.push_back("    " + std::string(arb.path) + ": intention " +
+                    std::string(from.empty() ? "-" : from) + " -> " +
+                    std::string(to.empty() ? "-" : to) +
                     (reason.empty() ? "" : "  (" + std::string(reason) + ")"));
   }
   void error(const NodeInfo* node, std::string_view message) override {
-    lines.push_back("    error " + (node ? node->path + ": " : std::string()) +
+    lines.push_back("    error " + (node ? std::string(node->path) + ": " : std::string()) +
                     std::string(message));
   }
   std::vector<std::string> lines;
@@ -55,7 +56,7 @@ std::string activePaths(const Behavior& root) {
     for (const auto& c : b->children())
       if (c->status() == Status::Running) runningChild = true;
     if (b->status() == Status::Running && !runningChild) {
-      out += (out.empty() ? "" : ", ") + b->info().path;
+      out.append(out.empty() ? "" : ", ").append(b->info().path);
     }
     for (auto it = b->children().rbegin(); it != b->children().rend(); ++it)
       stack.push_back(it->get());
@@ -76,8 +77,8 @@ void printActivationGraph(const Behavior& root, const Blackboard& bb) {
   for (const ActivationEntry& e : activationGraph(root, &bb)) {
     std::string args;
     for (const auto& a : e.arguments) args += (args.empty() ? "  " : ", ") + a;
-    std::printf("  %*soption %s: %s (option %.2f s, state %.2f s)%s\n", 2 * e.depth, "", e.option.c_str(),
-                e.state.c_str(), e.optionTime, e.stateTime, args.c_str());
+    std::printf("  %*soption %s: %s (option %.2f s, state %.2f s)%s\n", 2 * e.depth, "",
+                e.option.c_str(), e.state.c_str(), e.optionTime, e.stateTime, args.c_str());
   }
 }
 

@@ -9,6 +9,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace libero {
@@ -20,7 +21,10 @@ class Expression;
 struct NodeInfo {
   std::string id;    // the node kind ("Sequence", "ApproachBall", a tree or option ID)
   std::string name;  // the instance name (defaults to the id)
-  std::string path;  // stable path from the program's root, e.g. "Striker/Attack/ApproachBall"
+  // Stable path from the program's root, e.g. "Striker/Attack/ApproachBall". Its characters
+  // live in the program's arena, as the NodeInfo itself (a heap block per node was a fifth of
+  // a 10,000-node build's allocations).
+  std::string_view path;
   SourceLocation where;
   std::uint64_t fingerprint = 0;  // hash of this node's own definition (not its children)
   std::uint32_t index = 0;        // position in the program's node table (pre-order)
@@ -91,7 +95,8 @@ class Input {
 
  private:
   std::string unsetMessage() const {
-    return "input port '" + port_ + "' of " + (node_ ? node_->path : std::string("?")) +
+    return "input port '" + port_ + "' of " +
+           (node_ ? std::string(node_->path) : std::string("?")) +
            " reads a blackboard entry that was never written";
   }
   SlotId slot_ = kNoSlot;

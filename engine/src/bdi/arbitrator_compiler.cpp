@@ -127,8 +127,9 @@ const NodeSpec* ArbitratorCompiler::compile(const NodeDef& def, const NodeDef& c
 namespace {
 
 const NodeSpec* compileArbitratorDefinition(const NodeDef& def, const NodeDef& callSite,
-                                            const std::string& path, BuildContext& ctx) {
-  return ArbitratorCompiler(ctx).compile(def, callSite, def.attributeOr("ID"), path, false);
+                                            std::string_view path, BuildContext& ctx) {
+  return ArbitratorCompiler(ctx).compile(def, callSite, def.attributeOr("ID"), std::string(path),
+                                         false);
 }
 
 [[maybe_unused]] const bool registered =

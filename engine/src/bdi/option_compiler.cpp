@@ -164,7 +164,7 @@ void ArbitratorCompiler::compileOption(const NodeDef& def, ArbitratorSpec& spec,
     return;
   }
 
-  const std::string path = spec.info.path + "/" + name;
+  const std::string path = std::string(spec.info.path) + "/" + name;
   ArbitratorOptionSpec& o = spec.options.emplace_back();
   o.name = name;
   o.where = def.where;

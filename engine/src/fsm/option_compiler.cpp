@@ -269,7 +269,7 @@ int OptionCompiler::addChild(const NodeSpec* child) {
 namespace {
 
 const NodeSpec* compileStateMachine(const NodeDef& def, const NodeDef& callSite,
-                                    const std::string& path, BuildContext& ctx) {
+                                    std::string_view path, BuildContext& ctx) {
   return OptionCompiler(def, callSite, path, ctx).compile();
 }
 

@@ -12,7 +12,7 @@ namespace libero {
 
 class OptionCompiler {
  public:
-  OptionCompiler(const NodeDef& def, const NodeDef& callSite, const std::string& path,
+  OptionCompiler(const NodeDef& def, const NodeDef& callSite, std::string_view path,
                  BuildContext& ctx)
       : def_(def), callSite_(callSite), path_(path), ctx_(ctx) {}
   const NodeSpec* compile();
@@ -35,7 +35,7 @@ class OptionCompiler {
 
   const NodeDef& def_;
   const NodeDef& callSite_;
-  const std::string& path_;
+  const std::string path_;
   BuildContext& ctx_;
   OptionSpec* spec_ = nullptr;
   std::string id_;

@@ -21,9 +21,8 @@ class BuildContext;
 // where it is referenced. `callSite` is the referencing element (or the definition itself for
 // the main behaviour); `path` the path the definition's node gets. The builder has already
 // pushed the definition's blackboard scope with the call site's remapping.
-using DefinitionCompiler =
-    std::function<const NodeSpec*(const NodeDef& definition, const NodeDef& callSite,
-                                  const std::string& path, BuildContext& ctx)>;
+using DefinitionCompiler = std::function<const NodeSpec*(
+    const NodeDef& definition, const NodeDef& callSite, std::string_view path, BuildContext& ctx)>;
 
 // A remapping of one key of a scope: to a key of the parent scope, or to a literal.
 struct Remap {
@@ -44,23 +43,23 @@ class BuildContext {
 
   // Compiles any node element: a registered kind (compact or explicit form) or a `<SubTree>`
   // reference. Returns null after adding diagnostics.
-  virtual const NodeSpec* compileNode(const NodeDef& def, std::string path) = 0;
+  virtual const NodeSpec* compileNode(const NodeDef& def, std::string_view path) = 0;
   // The path of the i-th child element among `siblings`, unique among them.
-  virtual std::string childPath(const std::string& parentPath, const std::vector<NodeDef>& siblings,
+  virtual std::string childPath(std::string_view parentPath, const std::vector<NodeDef>& siblings,
                                 std::size_t i) const = 0;
   // Compiles a reference to a top-level definition with remapped ports (`<SubTree ID=...>`).
   virtual const NodeSpec* compileReference(const std::string& id, const NodeDef& callSite,
-                                           const std::string& path) = 0;
+                                           std::string_view path) = 0;
   // The top-level definition with this ID, or null.
   virtual const NodeDef* definition(const std::string& id) const = 0;
 
   // A spec owned by the program being built; fills NodeInfo (id, name, path, location,
-  // fingerprint, index) from the element.
+  // fingerprint, index) from the element; the path is copied into the program.
   template <class S>
-  S* makeSpec(const NodeDef& def, const std::string& id, std::string path) {
+  S* makeSpec(const NodeDef& def, const std::string& id, std::string_view path) {
     S* spec = new (specMemory(sizeof(S), alignof(S))) S();
     adopt(spec);  // the program destroys it from here on
-    fillInfo(*spec, def, id, std::move(path));
+    fillInfo(*spec, def, id, path);
     return spec;
   }
 
@@ -98,7 +97,7 @@ class BuildContext {
 
  protected:
   virtual void fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id,
-                        std::string path) = 0;
+                        std::string_view path) = 0;
   // Memory for a spec in the program's arena, and the program taking ownership of the spec
   // constructed there.
   virtual void* specMemory(std::size_t size, std::size_t align) = 0;
@@ -114,7 +113,7 @@ std::vector<std::string> definitionTags();
 // Compiles a node kind that needs the build context itself (Script, Condition, Precondition:
 // nodes whose attributes are scripts), where the registry's manifest-and-factory is not enough.
 using NodeCompiler = std::function<const NodeSpec*(const NodeDef& def, const std::string& id,
-                                                   const std::string& path, BuildContext& ctx)>;
+                                                   std::string_view path, BuildContext& ctx)>;
 void registerNodeCompiler(const std::string& id, NodeCompiler compiler);
 const NodeCompiler* findNodeCompiler(const std::string& id);
 std::vector<std::string> nodeCompilerIds();

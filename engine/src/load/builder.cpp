@@ -80,11 +80,13 @@ Builder::Builder(const Registry& registry, BlackboardSchema& schema, ParamTable&
 }
 
 void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id,
-                       std::string path) {
+                       std::string_view path) {
   spec.info.id = id;
   const AttributeDef* name = def.attribute("name");
   spec.info.name = name ? name->value : id;
-  spec.info.path = std::move(path);
+  char* text = static_cast<char*>(data_->arena.allocate(path.size(), 1));
+  spec.info.path = {text, path.size()};
+  std::copy(path.begin(), path.end(), text);
   spec.info.where = def.where;
   std::uint64_t h = mix(1469598103934665603ull, def.tag);
   // Attributes in name order, so that reordering them does not change the fingerprint. Most
@@ -193,7 +195,7 @@ const Builder::KindLookup& Builder::lookUp(const std::string& id) {
   return it->second;
 }
 
-const NodeSpec* Builder::compileNode(const NodeDef& def, std::string path) {
+const NodeSpec* Builder::compileNode(const NodeDef& def, std::string_view path) {
   if (def.tag == "SubTree"sv) {
     const AttributeDef* id = def.attribute("ID");
     if (!id) {
@@ -253,7 +255,7 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, std::string path) {
     diag_.error(def.where, std::string(toString(m.category)) + " '" + id + "' takes " + expected +
                                ", found " + std::to_string(n));
   }
-  auto* spec = makeSpec<KindSpec>(def, id, std::move(path));
+  auto* spec = makeSpec<KindSpec>(def, id, path);
   spec->kind = kind;
   spec->ports = bindPorts(m, def, {});
   // What a node's ports are bound to is part of what it is: the same element under a SubTree
@@ -271,17 +273,16 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, std::string path) {
                   "declarations of one parameter must agree in type, default, range and unit");
   }
   hooks(def, *spec);
-  std::vector<std::string> paths = childPaths(spec->info.path, def.children);
+  const ChildPaths paths(spec->info.path, def.children);
   spec->children.reserve(def.children.size());
   for (std::size_t i = 0; i < def.children.size(); ++i) {
-    if (const NodeSpec* c = compileNode(def.children[i], std::move(paths[i])))
-      spec->children.push_back(c);
+    if (const NodeSpec* c = compileNode(def.children[i], paths[i])) spec->children.push_back(c);
   }
   return spec;
 }
 
 const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& callSite,
-                                          const std::string& path) {
+                                          std::string_view path) {
   const NodeDef* def = definition(id);
   if (!def) {
     diag_.error(callSite.where, "unknown tree '" + id + "'", didYouMean(id, definitionIds()));
@@ -317,7 +318,7 @@ const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& 
   stack_.push_back(id);
   // The main behaviour uses the role's blackboard scope itself; a reference gets its own.
   const bool isMain = &callSite == def;
-  if (!isMain) pushScope(path, std::move(remaps), autoremap);
+  if (!isMain) pushScope(std::string(path), std::move(remaps), autoremap);
   const NodeSpec* spec = (*compiler)(*def, callSite, path, *this);
   if (!isMain) popScope();
   stack_.pop_back();

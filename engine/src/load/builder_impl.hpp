@@ -18,6 +18,21 @@ bool isPortName(std::string_view name);
 // A view into `value` or `portName`.
 std::optional<std::string_view> referencedKey(std::string_view value, std::string_view portName);
 
+// The paths of a node's children, each unique among its siblings (Builder::childPath of every
+// sibling at once): views into one buffer, from which the children's specs copy them.
+class ChildPaths {
+ public:
+  ChildPaths(std::string_view parentPath, const std::vector<NodeDef>& siblings);
+  std::string_view operator[](std::size_t i) const {
+    const std::size_t begin = i == 0 ? 0 : ends_[i - 1];
+    return std::string_view(text_).substr(begin, ends_[i] - begin);
+  }
+
+ private:
+  std::string text_;  // every path, one after the other
+  std::vector<std::size_t> ends_;
+};
+
 class Builder final : public BuildContext {
  public:
   Builder(const Registry& registry, BlackboardSchema& schema, ParamTable& params,
@@ -31,14 +46,11 @@ class Builder final : public BuildContext {
   const Registry& registry() const override { return registry_; }
   BlackboardSchema& schema() override { return schema_; }
   ParamTable& params() override { return params_; }
-  const NodeSpec* compileNode(const NodeDef& def, std::string path) override;
-  std::string childPath(const std::string& parentPath, const std::vector<NodeDef>& siblings,
+  const NodeSpec* compileNode(const NodeDef& def, std::string_view path) override;
+  std::string childPath(std::string_view parentPath, const std::vector<NodeDef>& siblings,
                         std::size_t i) const override;
-  // childPath for every sibling at once (linear in the instance-name lookups).
-  std::vector<std::string> childPaths(const std::string& parentPath,
-                                      const std::vector<NodeDef>& siblings) const;
   const NodeSpec* compileReference(const std::string& id, const NodeDef& callSite,
-                                   const std::string& path) override;
+                                   std::string_view path) override;
   const NodeDef* definition(const std::string& id) const override;
   SlotId key(std::string_view key, ValueType type, const SourceLocation& where) override;
   SlotId localKey(const std::string& key, ValueType type, const SourceLocation& where) override;
@@ -57,7 +69,7 @@ class Builder final : public BuildContext {
 
  protected:
   void fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id,
-                std::string path) override;
+                std::string_view path) override;
   void* specMemory(std::size_t size, std::size_t align) override;
   void adopt(NodeSpec* spec) override;
 

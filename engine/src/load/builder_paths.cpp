@@ -22,24 +22,21 @@ std::string_view instanceName(const NodeDef& d) {
   return tag;
 }
 
-// `name`, or `name#k` when k-1 earlier siblings share the name.
-std::string joinPath(const std::string& parentPath, std::string_view name, int ordinal) {
-  std::string path;
-  path.reserve(parentPath.size() + 1 + name.size() + 4);
-  if (!parentPath.empty()) path.append(parentPath).push_back('/');
-  path.append(name);
+// Appends `name`, or `name#k` when k-1 earlier siblings share the name, to the parent's path.
+void appendPath(std::string& out, std::string_view parentPath, std::string_view name, int ordinal) {
+  if (!parentPath.empty()) out.append(parentPath).push_back('/');
+  out.append(name);
   if (ordinal > 0) {
     char digits[16];
     const auto end = std::to_chars(digits, digits + sizeof digits, ordinal).ptr;
-    path.push_back('#');
-    path.append(digits, end);
+    out.push_back('#');
+    out.append(digits, end);
   }
-  return path;
 }
 
 }  // namespace
 
-std::string Builder::childPath(const std::string& parentPath, const std::vector<NodeDef>& siblings,
+std::string Builder::childPath(std::string_view parentPath, const std::vector<NodeDef>& siblings,
                                std::size_t i) const {
   const std::string_view name = instanceName(siblings[i]);
   int same = 0, before = 0;
@@ -49,35 +46,38 @@ std::string Builder::childPath(const std::string& parentPath, const std::vector<
       if (j < i) ++before;
     }
   }
-  return joinPath(parentPath, name, same > 1 ? before + 1 : 0);
+  std::string path;
+  appendPath(path, parentPath, name, same > 1 ? before + 1 : 0);
+  return path;
 }
 
-// All children's paths at once, in one pass over the siblings: each is compared with the
-// distinct names seen so far (childPath(i) for every i is quadratic in the siblings).
-std::vector<std::string> Builder::childPaths(const std::string& parentPath,
-                                             const std::vector<NodeDef>& siblings) const {
+// One pass over the siblings: each is compared with the distinct names seen so far (childPath(i)
+// for every i is quadratic in the siblings).
+ChildPaths::ChildPaths(std::string_view parentPath, const std::vector<NodeDef>& siblings) {
   const std::size_t n = siblings.size();
-  std::vector<std::string> paths;
-  if (n == 0) return paths;
+  if (n == 0) return;
   struct Name {
     std::string_view text;
     int count = 0;  // siblings with this name
   };
   std::vector<Name> names;
   std::vector<std::pair<std::size_t, int>> of(n);  // sibling -> its name, its ordinal
+  std::size_t length = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::string_view name = instanceName(siblings[i]);
     std::size_t k = 0;
     while (k < names.size() && names[k].text != name) ++k;
     if (k == names.size()) names.push_back({name, 0});
     of[i] = {k, ++names[k].count};
+    length += parentPath.size() + 1 + name.size() + 8;  // room for '#' and the ordinal
   }
-  paths.reserve(n);
+  text_.reserve(length);
+  ends_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Name& name = names[of[i].first];
-    paths.push_back(joinPath(parentPath, name.text, name.count > 1 ? of[i].second : 0));
+    appendPath(text_, parentPath, name.text, name.count > 1 ? of[i].second : 0);
+    ends_.push_back(text_.size());
   }
-  return paths;
 }
 
 }  // namespace libero

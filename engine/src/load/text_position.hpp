@@ -88,7 +88,11 @@ class TextPosition {
     std::uint64_t w;
     std::memcpy(&w, p, 8);
     const std::uint64_t mask = n == 8 ? ~0ull : (1ull << (8 * n)) - 1;
-    return n - std::popcount(w & ~(w << 1) & 0x8080808080808080ull & mask);
+    // One bit per continuation byte, at the bottom of its byte; the multiplication sums the
+    // eight bytes into the top one. (std::popcount is a call into libgcc on the x86-64
+    // baseline Debian builds for, which has no popcnt instruction.)
+    const std::uint64_t marks = (w & ~(w << 1) & 0x8080808080808080ull & mask) >> 7;
+    return n - static_cast<int>((marks * 0x0101010101010101ull) >> 56);
   }
 
   const std::string* text_;  // outlives this object: the reader's input

@@ -54,7 +54,7 @@ class LuaSkill final : public Skill {
     lua_setfield(L, -2, "outputs");
     lua_pushstring(L, info().name.c_str());
     lua_setfield(L, -2, "name");
-    lua_pushstring(L, info().path.c_str());
+    lua_pushlstring(L, info().path.data(), info().path.size());
     lua_setfield(L, -2, "path");
     selfRef_ = luaL_ref(L, LUA_REGISTRYINDEX);
   }

@@ -108,7 +108,7 @@ void onlyAttributes(const NodeDef& def, const std::string& id,
   }
 }
 
-const NodeSpec* compileScript(const NodeDef& def, const std::string& id, const std::string& path,
+const NodeSpec* compileScript(const NodeDef& def, const std::string& id, std::string_view path,
                               BuildContext& ctx, const char* attribute, bool condition) {
   onlyAttributes(def, id, {attribute}, ctx);
   if (!def.children.empty())
@@ -144,7 +144,7 @@ const NodeSpec* compileScript(const NodeDef& def, const std::string& id, const s
 }
 
 const NodeSpec* compilePrecondition(const NodeDef& def, const std::string& id,
-                                    const std::string& path, BuildContext& ctx) {
+                                    std::string_view path, BuildContext& ctx) {
   onlyAttributes(def, id, {"if", "else"}, ctx);
   auto* spec = ctx.makeSpec<PreconditionSpec>(def, id, path);
   if (def.children.size() != 1) {
@@ -179,14 +179,14 @@ const NodeSpec* compilePrecondition(const NodeDef& def, const std::string& id,
 
 [[maybe_unused]] const bool registered = [] {
   registerNodeCompiler(
-      "Script", [](const NodeDef& d, const std::string& id, const std::string& p, BuildContext& c) {
+      "Script", [](const NodeDef& d, const std::string& id, std::string_view p, BuildContext& c) {
         return compileScript(d, id, p, c, "code", false);
       });
   registerNodeCompiler("ScriptCondition",
-                       [](const NodeDef& d, const std::string& id, const std::string& p,
+                       [](const NodeDef& d, const std::string& id, std::string_view p,
                           BuildContext& c) { return compileScript(d, id, p, c, "code", true); });
   registerNodeCompiler("Condition",
-                       [](const NodeDef& d, const std::string& id, const std::string& p,
+                       [](const NodeDef& d, const std::string& id, std::string_view p,
                           BuildContext& c) { return compileScript(d, id, p, c, "if", true); });
   registerNodeCompiler("Precondition", compilePrecondition);
   return true;

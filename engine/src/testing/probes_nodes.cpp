@@ -19,13 +19,11 @@ namespace {
 std::set<std::uint32_t> matchNodes(const Program& program, const std::string& pattern) {
   std::set<std::uint32_t> out;
   for (const NodeInfo* n : program.nodes()) {
-    const std::string& p = n->path;
-    bool hit =
-        hasWildcard(pattern)
-            ? globMatch(pattern, p)
-            : p == pattern || (p.size() > pattern.size() &&
-                               p.compare(p.size() - pattern.size(), pattern.size(), pattern) == 0 &&
-                               p[p.size() - pattern.size() - 1] == '/');
+    const std::string_view p = n->path;
+    bool hit = hasWildcard(pattern)
+                   ? globMatch(pattern, p)
+                   : p == pattern || (p.size() > pattern.size() && p.ends_with(pattern) &&
+                                      p[p.size() - pattern.size() - 1] == '/');
     if (hit) out.insert(n->index);
   }
   return out;
@@ -33,12 +31,12 @@ std::set<std::uint32_t> matchNodes(const Program& program, const std::string& pa
 
 std::string nodeHint(const Program& program, const std::string& pattern) {
   std::vector<std::string> names;
-  for (const NodeInfo* n : program.nodes()) names.push_back(n->name), names.push_back(n->path);
+  for (const NodeInfo* n : program.nodes()) names.push_back(n->name), names.emplace_back(n->path);
   std::string leaf = pattern.substr(
       pattern.find_last_of("/*") == std::string::npos ? 0 : pattern.find_last_of("/*") + 1);
   std::string hint = didYouMean(leaf.empty() ? pattern : leaf, names);
   if (hint.empty() && !program.nodes().empty())
-    hint = "node paths look like '" + program.nodes().back()->path + "'";
+    hint = "node paths look like '" + std::string(program.nodes().back()->path) + "'";
   return hint;
 }
 

@@ -205,8 +205,9 @@ bool buildScenario(ScenarioData& d, const Registry* base, Diagnostics& diag) {
           m->where,
           m->pattern.empty() ? "no node '" + m->skill + "' in what runs: the mock replaces nothing"
                              : "no skill's node path matches '" + m->pattern + "'",
-          m->pattern.empty() ? std::string()
-                             : "node paths look like '" + d.program->nodes().back()->path + "'");
+          m->pattern.empty()
+              ? std::string()
+              : "node paths look like '" + std::string(d.program->nodes().back()->path) + "'");
     m->instances = 0;
   }
   for (auto& x : d.expectations) x.probe->resolve(d, *instance, diag);

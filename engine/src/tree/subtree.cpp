@@ -28,7 +28,7 @@ struct SubTreeSpec : NodeSpec {
 };
 
 const NodeSpec* compileBehaviorTree(const NodeDef& def, const NodeDef& callSite,
-                                    const std::string& path, BuildContext& ctx) {
+                                    std::string_view path, BuildContext& ctx) {
   if (def.children.size() != 1) {
     ctx.diag().error(def.where, "<BehaviorTree ID=\"" + def.attributeOr("ID") +
                                     "\"> must have exactly one root node, found " +

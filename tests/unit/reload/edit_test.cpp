@@ -50,7 +50,7 @@ struct Node {
 std::vector<Node> nodes(Agent& agent) {
   std::vector<Node> out;
   forEachNode(*agent.root(), [&](const Behavior& b, int) {
-    out.push_back({&b, b.info().path, b.status()});
+    out.push_back({&b, std::string(b.info().path), b.status()});
   });
   return out;
 }

@@ -20,6 +20,7 @@ struct SkillRig {
   test::ScriptWorld w;
   Registry registry;
   Diagnostics diag;
+  std::string path;  // info.path views it, as a program's arena
   NodeInfo info;
   std::vector<PortBinding> ports;
   std::unique_ptr<Behavior> node;
@@ -41,7 +42,8 @@ struct SkillRig {
     w.refresh();
     info.id = id;
     info.name = id;
-    info.path = "Main/" + id;
+    path = "Main/" + id;
+    info.path = path;
     NodeConfig config(info, kind->manifest, ports, w.table, {});
     node = kind->factory(config);
     return *node;
