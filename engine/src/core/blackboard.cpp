@@ -61,7 +61,10 @@ SlotId BlackboardSchema::declare(std::string_view key, ValueType type, Scope sco
   if (e == 0) {
     if (slots_.size() >= kSlotMask) throw std::length_error("more than 16M blackboard entries");
     e = entry(h, slots_.size());
-    slots_.push_back({std::string(key), type, scope, 0});
+    SlotInfo& slot = slots_.emplace_back();  // the key written in place, not moved there
+    slot.key.assign(key);
+    slot.type = type;
+    slot.scope = scope;
     return static_cast<SlotId>(slots_.size() - 1);
   }
   const auto id = static_cast<SlotId>(slotOf(e));
