@@ -7,11 +7,16 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
+
+#include <pthread.h>
+#include <sched.h>
 
 using namespace libero;
 namespace fs = std::filesystem;
@@ -63,6 +68,56 @@ struct Setup {
   void tick(double t) {
     for (auto& r : team->robots()) r.agent->tick(t, nullptr);
   }
+};
+
+// The editor: another process in a match, here a thread on another core than the loop thread,
+// which writes the next version of the file when asked. Made on the loop thread, the edit (its
+// text, the file system's code) evicted the lines the next cycle ticks, and a thread woken or
+// joined there cost the loop thread's core its cache too: the cycle after took 40-50 us more
+// (measured), none of it the reloader's. So the loop thread asks with an atomic and spins, on
+// a line of its own, until the file is written; the editor looks every 200 us.
+class Editor {
+ public:
+  explicit Editor(Setup& s) : s_(s) {
+    const int loop = sched_getcpu();
+    cpu_set_t mine, others;
+    CPU_ZERO(&mine);
+    CPU_ZERO(&others);
+    for (int c = 0; c < CPU_SETSIZE; ++c) CPU_SET(c, c == loop ? &mine : &others);
+    pinned_ = loop >= 0 && std::thread::hardware_concurrency() > 1 &&
+              pthread_getaffinity_np(pthread_self(), sizeof(saved_), &saved_) == 0 &&
+              pthread_setaffinity_np(pthread_self(), sizeof(mine), &mine) == 0;
+    thread_ = std::thread([this, others] {
+      if (pinned_) pthread_setaffinity_np(pthread_self(), sizeof(others), &others);
+      for (int made = 0; !stop_.load();) {
+        if (asked_.load() == made) {
+          std::this_thread::sleep_for(std::chrono::microseconds(200));
+          continue;
+        }
+        s_.edit();
+        made_.store(++made);
+      }
+    });
+  }
+  ~Editor() {
+    stop_.store(true);
+    thread_.join();
+    if (pinned_) pthread_setaffinity_np(pthread_self(), sizeof(saved_), &saved_);
+  }
+  void edit() {
+    const int n = asked_.fetch_add(1) + 1;
+    while (made_.load() != n) {
+    }
+  }
+
+ private:
+  Setup& s_;
+  cpu_set_t saved_{};
+  bool pinned_ = false;
+  alignas(64) std::atomic<int> asked_{0};
+  alignas(64) std::atomic<int> made_{0};
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
 };
 
 double threadCpuSeconds() {
@@ -120,18 +175,20 @@ void BM_CycleDuringReload(benchmark::State& state) {
   Setup s;
   Reloader reloader({s.team.get()});
   reloader.interval = 0;
+  Editor editor(s);
   std::ostringstream log;
   double t = 0, normal = 0, swapCycle = 0, beforeSwap = 0, longest = 0, longestOther = 0;
-  double afterSwap = 0;
+  double afterSwap = 0, afterSwapPoll = 0;
   long normalCycles = 0, afterSwaps = 0;
   bool swappedBefore = false;
   for (auto _ : state) {
-    s.edit();
+    editor.edit();
     double worst = 0, last = 0;
     bool lastNormal = false;
     for (bool first = true;; first = false) {
       const double c0 = threadCpuSeconds();
       const bool swapped = reloader.poll(log);
+      const double polled = threadCpuSeconds() - c0;
       s.tick(t += 1.0 / 30);
       const double c = threadCpuSeconds() - c0;
       worst = std::max(worst, c);
@@ -149,6 +206,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
       lastNormal = !(first && swappedBefore);
       if (!lastNormal) {
         afterSwap += c;
+        afterSwapPoll += polled;
         ++afterSwaps;
         continue;
       }
@@ -170,6 +228,8 @@ void BM_CycleDuringReload(benchmark::State& state) {
   const double after = afterSwap / static_cast<double>(std::max(1L, afterSwaps));
   state.counters["after_swap_cycle_us"] = 1e6 * after;
   state.counters["after_swap_ratio"] = after / mean;
+  state.counters["after_swap_poll_us"] =  // of after_swap_cycle_us: the poll that asks
+      1e6 * afterSwapPoll / static_cast<double>(std::max(1L, afterSwaps));
   state.counters["longest_ratio"] = longest / mean;
   state.counters["cycles_per_reload"] =
       static_cast<double>(normalCycles + afterSwaps) / n + 2;  // and those two
