@@ -226,6 +226,7 @@ TEST_CASE("reloader: poll's request reaches a worker that stopped looking for on
   Team t(1);
   Reloader reloader({t.team.get()});
   reloader.interval = 0;
+  auto before = t.team->program("striker");
   std::ostringstream log;
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // longer than the worker looks
   t.files.write(
@@ -238,5 +239,6 @@ TEST_CASE("reloader: poll's request reaches a worker that stopped looking for on
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   CHECK(swapped);
-  CHECK(t.team->program("striker")->nodes().size() == 1);
+  CHECK(t.team->program("striker") != before);
+  CHECK(t.team->program("striker")->nodes().size() == 2);  // the main tree and its Act
 }
