@@ -26,6 +26,10 @@ class Program {
   std::unique_ptr<Behavior> instantiate() const;
   // A fresh instance of any top-level definition this program compiled (for tests), or null.
   std::unique_ptr<Behavior> instantiate(const std::string& definitionId) const;
+  // A fresh instance of the subtree of the main behaviour rooted at `node` (one of nodes()),
+  // or null when `node` is not this program's: what a hot reload puts in place of a changed
+  // node, made without the rest of the program.
+  std::unique_ptr<Behavior> instantiate(const NodeInfo& node) const;
 
   const std::string& mainId() const;
   // Every node, in pre-order of the main behaviour (subtrees expanded).
@@ -44,7 +48,8 @@ class Program {
 // definition) from already-read documents. Keys are declared in `schema`, parameters of the
 // skills used in `params`. Returns null and fills `diag` with every problem found.
 std::shared_ptr<const Program> buildProgram(const Registry& registry, BlackboardSchema& schema,
-                                            ParamTable& params, const std::vector<Document>& documents,
+                                            ParamTable& params,
+                                            const std::vector<Document>& documents,
                                             const std::string& main, Diagnostics& diag);
 
 }  // namespace libero

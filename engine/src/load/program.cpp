@@ -41,6 +41,20 @@ std::unique_ptr<Behavior> Program::instantiate(const std::string& id) const {
   return Instantiator(*data_->params).make(*it->second);
 }
 
+std::unique_ptr<Behavior> Program::instantiate(const NodeInfo& node) const {
+  // Down from the root by pre-order index: the child to follow is the last one at or before it.
+  const NodeSpec* at = data_->root;
+  while (at && &at->info != &node) {
+    const NodeSpec* next = nullptr;
+    for (const NodeSpec* c : at->children) {
+      if (c->info.index > node.index) break;
+      next = c;
+    }
+    at = next;
+  }
+  return at ? Instantiator(*data_->params).make(*at) : nullptr;
+}
+
 bool Program::defines(const std::string& id) const { return data_->definitions.count(id) > 0; }
 const std::string& Program::mainId() const { return data_->mainId; }
 const std::vector<const NodeInfo*>& Program::nodes() const { return data_->nodes; }

@@ -202,22 +202,39 @@ std::shared_ptr<const EditPlan> planEdit(const Program& from, const Program& to,
 }
 
 std::shared_ptr<InstanceEdit> prepareEdit(std::shared_ptr<const EditPlan> plan, const Program& to) {
-  std::unique_ptr<Behavior> root = to.instantiate();
-  if (!plan || !root) return nullptr;
-  const std::vector<ShapeNode> news = shapeOf(*root, to);
-  if (news.size() != plan->newNodes) return nullptr;
+  if (!plan || to.nodes().size() != plan->newNodes) return nullptr;
+  // Only the fresh subtrees the plan puts in are made, not the whole program: the planner makes
+  // a node fresh only under a replaced one, so every graft's parent and every adopter is a node
+  // of one of them, found by its pre-order index from the subtree's root.
   auto edit = std::make_shared<InstanceEdit>();
-  for (const auto& g : plan->grafts) edit->graftParents.push_back(news[g.parent].object);
-  for (const auto& a : plan->adopts) edit->adopters.push_back(news[a.fresh].object);
+  edit->graftParents.assign(plan->grafts.size(), nullptr);
+  edit->adopters.assign(plan->adopts.size(), nullptr);
+  std::vector<ShapeNode> shape;
   for (const auto& r : plan->replaces) {
-    const ShapeNode& at = news[r.fresh];
-    edit->subtrees.push_back(
-        at.parent < 0 ? std::move(root)
-                      : news[static_cast<std::size_t>(at.parent)].object->releaseChild(at.index));
+    std::unique_ptr<Behavior> subtree = to.instantiate(*to.nodes()[r.fresh]);
+    if (!subtree) return nullptr;
+    shape.clear();
+    flatten(*subtree, -1, 0, shape);
+    const std::size_t begin = r.fresh, end = begin + shape.size();
+    if (end > to.nodes().size()) return nullptr;
+    for (std::size_t k = 0; k < shape.size(); ++k)
+      if (&shape[k].object->info() != to.nodes()[begin + k]) return nullptr;
+    auto in = [&](std::uint32_t j, Behavior*& out) {
+      if (j >= begin && j < end) out = shape[j - begin].object;
+    };
+    for (std::size_t k = 0; k < plan->grafts.size(); ++k)
+      in(plan->grafts[k].parent, edit->graftParents[k]);
+    for (std::size_t k = 0; k < plan->adopts.size(); ++k)
+      in(plan->adopts[k].fresh, edit->adopters[k]);
+    edit->subtrees.push_back(std::move(subtree));
   }
+  for (const Behavior* b : edit->graftParents)
+    if (!b) return nullptr;
+  for (const Behavior* b : edit->adopters)
+    if (!b) return nullptr;
   edit->unused.reserve(plan->grafts.size());
   edit->plan = std::move(plan);
-  return edit;  // what is left of `root` (fresh nodes the edit does not use) goes here
+  return edit;
 }
 
 void warmPlan(const EditPlan& plan, const Program& from, WarmList& out) {

@@ -64,9 +64,9 @@ struct EditPlan {
 std::shared_ptr<const EditPlan> planEdit(const Program& from, const Program& to,
                                          const std::vector<std::string>& restartKinds);
 
-// One robot's part, made on the worker: the fresh subtrees of a plan cut from a fresh instance
-// of `to` (the rest of it is destroyed there, never ticked), and the fresh nodes the grafts and
-// adoptions name.
+// One robot's part, made on the worker: the fresh subtrees of a plan, each made on its own from
+// `to` (Program::instantiate(node): the cost of what changed, not of the program), and the fresh
+// nodes the grafts and adoptions name.
 struct InstanceEdit {
   std::shared_ptr<const EditPlan> plan;
   std::vector<std::unique_ptr<Behavior>> subtrees;  // one per plan->replaces

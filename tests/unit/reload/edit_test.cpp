@@ -93,6 +93,49 @@ TEST_CASE("reload: editing one node of a big tree keeps every other node's objec
   CHECK(f.journal.events.back() == "start:E");  // the new E starts fresh
 }
 
+TEST_CASE("reload: an edit makes only the fresh subtrees it puts in, not the whole program",
+          "[reload]") {
+  Fixture f;
+  f.script("E", {Status::Running});
+  // The leaves of big() through factories that count the objects they make.
+  int made = 0;
+  for (const std::string id : {"Check", "Act"}) {
+    NodeKind kind = *f.registry.find(id);
+    kind.manifest.id = "Counted" + id;
+    NodeFactory make = kind.factory;
+    kind.factory = [&made, make](NodeConfig& c) {
+      ++made;
+      return make(c);
+    };
+    REQUIRE(f.registry.add(kind));
+  }
+  auto counted = [](std::string xml) {
+    for (const std::string id : {"Check", "Act"})
+      for (std::size_t at = 0; (at = xml.find("<" + id + " ", at)) != std::string::npos; ++at)
+        xml.replace(at + 1, id.size(), "Counted" + id);
+    return xml;
+  };
+  auto program = build(f, counted(big(30, 0)));
+  Agent agent(f.schema, f.params, 1);
+  agent.setProgram(program);
+  agent.tick(0.0, nullptr);
+  auto next = build(f, counted(big(30, 1)));
+  auto plan = planEdit(*program, *next, {});
+  REQUIRE(plan);
+
+  made = 0;
+  PreparedInstance prepared;
+  prepared.from = program.get();
+  prepared.edit = prepareEdit(plan, *next);
+  REQUIRE(prepared.edit);
+  CHECK(made == 1);  // E, of 121 leaves
+  prepared.fromLineage = agent.lineage();
+  prepared.lineage = editedLineage(*plan, program, *agent.lineage());
+  CHECK(agent.reloadProgram(next, {}, &prepared) == 2 + 30 * 5);  // every node but E kept
+  CHECK(made == 1);  // the prepared edit was applied: no instance made at the swap
+  CHECK(agent.root()->children().front()->children().back()->info().path == "M/top/E");
+}
+
 TEST_CASE("reload: an edited running node restarts; its onHalted runs", "[reload]") {
   Started run;
   Fixture& f = run.f;
