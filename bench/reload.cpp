@@ -65,17 +65,27 @@ struct Setup {
     std::ofstream(file) << tree(++edits);
     fs::last_write_time(file, t + std::chrono::seconds(1));
   }
+  // As an editor saves: the whole text to a new file, which then replaces the old one at once,
+  // so that a check running meanwhile never reads half of it.
+  void save() {
+    const auto t = fs::last_write_time(file);
+    const std::string next = file + ".new";
+    std::ofstream(next) << tree(++edits);
+    fs::last_write_time(next, t + std::chrono::seconds(1));
+    fs::rename(next, file);
+  }
   void tick(double t) {
     for (auto& r : team->robots()) r.agent->tick(t, nullptr);
   }
 };
 
 // The editor: another process in a match, here a thread on another core than the loop thread,
-// which writes the next version of the file when asked. Made on the loop thread, the edit (its
-// text, the file system's code) evicted the lines the next cycle ticks, and a thread woken or
-// joined there cost the loop thread's core its cache too: the cycle after took 40-50 us more
-// (measured), none of it the reloader's. So the loop thread asks with an atomic and spins, on
-// a line of its own, until the file is written; the editor looks every 200 us.
+// which saves the next version of the file when asked. Made on the loop thread, the edit (its
+// text, the file system's code) evicted the lines the next cycle ticks (+50 us, measured), and
+// a loop thread that waited for it, even spinning, lost its core and its cache to the machine's
+// other work when that was busy: neither is the reloader's. So the loop thread only asks (an
+// atomic) and goes on with its cycles; the editor looks every 200 us. Checks that start before
+// the file is saved find nothing and are normal cycles, as in a match.
 class Editor {
  public:
   explicit Editor(Setup& s) : s_(s) {
@@ -94,8 +104,8 @@ class Editor {
           std::this_thread::sleep_for(std::chrono::microseconds(200));
           continue;
         }
-        s_.edit();
-        made_.store(++made);
+        s_.save();
+        ++made;
       }
     });
   }
@@ -104,18 +114,13 @@ class Editor {
     thread_.join();
     if (pinned_) pthread_setaffinity_np(pthread_self(), sizeof(saved_), &saved_);
   }
-  void edit() {
-    const int n = asked_.fetch_add(1) + 1;
-    while (made_.load() != n) {
-    }
-  }
+  void ask() { asked_.fetch_add(1); }
 
  private:
   Setup& s_;
   cpu_set_t saved_{};
   bool pinned_ = false;
-  alignas(64) std::atomic<int> asked_{0};
-  alignas(64) std::atomic<int> made_{0};
+  std::atomic<int> asked_{0};
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
@@ -182,7 +187,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
   long normalCycles = 0, afterSwaps = 0;
   bool swappedBefore = false;
   for (auto _ : state) {
-    editor.edit();
+    editor.ask();
     double worst = 0, last = 0;
     bool lastNormal = false;
     for (bool first = true;; first = false) {
