@@ -60,11 +60,10 @@ bool Reloader::watchLuaSkill(const std::string& path, Diagnostics& diag) {
 // the loop thread. It never touches a team's tables, programs or robots, only its copies.
 //
 // poll's request does not wake it: waking a sleeping thread cost the loop thread 10-25 us of
-// CPU time in the cycle that asked (the futex wake and the other core's wake-up, in the kernel),
-// and its ticks after it were slower (docs/reload.md, "Figures"). So from the time poll may ask
-// (due_), the worker looks for a request itself every kLookEvery, for kLookFor (a slow loop's
-// cycle or two): the wake-ups are on its own core. Then it sleeps until woken, as check and
-// reloadAll always do.
+// CPU time in the cycle that asked (the futex wake and the other core's wake-up, in the kernel;
+// docs/reload.md, "Figures"). So from the time poll may ask (due_), the worker looks for a
+// request itself every kLookEvery, for kLookFor (a slow loop's cycle or two): those wake-ups are
+// on its own core. Then it sleeps until woken, as check and reloadAll always do.
 void Reloader::run() {
   constexpr auto kLookEvery = std::chrono::microseconds(500);
   constexpr auto kLookFor = std::chrono::milliseconds(100);
