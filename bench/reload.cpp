@@ -7,11 +7,16 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
+
+#include <pthread.h>
+#include <sched.h>
 
 using namespace libero;
 namespace fs = std::filesystem;
@@ -60,9 +65,64 @@ struct Setup {
     std::ofstream(file) << tree(++edits);
     fs::last_write_time(file, t + std::chrono::seconds(1));
   }
+  // As an editor saves: the whole text to a new file, which then replaces the old one at once,
+  // so that a check running meanwhile never reads half of it.
+  void save() {
+    const auto t = fs::last_write_time(file);
+    const std::string next = file + ".new";
+    std::ofstream(next) << tree(++edits);
+    fs::last_write_time(next, t + std::chrono::seconds(1));
+    fs::rename(next, file);
+  }
   void tick(double t) {
     for (auto& r : team->robots()) r.agent->tick(t, nullptr);
   }
+};
+
+// The editor: another process in a match, here a thread on another core than the loop thread,
+// which saves the next version of the file when asked. Made on the loop thread, the edit (its
+// text, the file system's code) evicted the lines the next cycle ticks (+50 us, measured), and
+// a loop thread that waited for it, even spinning, lost its core and its cache to the machine's
+// other work when that was busy: neither is the reloader's. So the loop thread only asks (an
+// atomic) and goes on with its cycles; the editor looks every 200 us. Checks that start before
+// the file is saved find nothing and are normal cycles, as in a match.
+class Editor {
+ public:
+  explicit Editor(Setup& s) : s_(s) {
+    const int loop = sched_getcpu();
+    cpu_set_t mine, others;
+    CPU_ZERO(&mine);
+    CPU_ZERO(&others);
+    for (int c = 0; c < CPU_SETSIZE; ++c) CPU_SET(c, c == loop ? &mine : &others);
+    pinned_ = loop >= 0 && std::thread::hardware_concurrency() > 1 &&
+              pthread_getaffinity_np(pthread_self(), sizeof(saved_), &saved_) == 0 &&
+              pthread_setaffinity_np(pthread_self(), sizeof(mine), &mine) == 0;
+    thread_ = std::thread([this, others] {
+      if (pinned_) pthread_setaffinity_np(pthread_self(), sizeof(others), &others);
+      for (int made = 0; !stop_.load();) {
+        if (asked_.load() == made) {
+          std::this_thread::sleep_for(std::chrono::microseconds(200));
+          continue;
+        }
+        s_.save();
+        ++made;
+      }
+    });
+  }
+  ~Editor() {
+    stop_.store(true);
+    thread_.join();
+    if (pinned_) pthread_setaffinity_np(pthread_self(), sizeof(saved_), &saved_);
+  }
+  void ask() { asked_.fetch_add(1); }
+
+ private:
+  Setup& s_;
+  cpu_set_t saved_{};
+  bool pinned_ = false;
+  std::atomic<int> asked_{0};
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
 };
 
 double threadCpuSeconds() {
@@ -120,18 +180,20 @@ void BM_CycleDuringReload(benchmark::State& state) {
   Setup s;
   Reloader reloader({s.team.get()});
   reloader.interval = 0;
+  Editor editor(s);
   std::ostringstream log;
   double t = 0, normal = 0, swapCycle = 0, beforeSwap = 0, longest = 0, longestOther = 0;
-  double afterSwap = 0;
+  double afterSwap = 0, afterSwapPoll = 0;
   long normalCycles = 0, afterSwaps = 0;
   bool swappedBefore = false;
   for (auto _ : state) {
-    s.edit();
+    editor.ask();
     double worst = 0, last = 0;
     bool lastNormal = false;
     for (bool first = true;; first = false) {
       const double c0 = threadCpuSeconds();
       const bool swapped = reloader.poll(log);
+      const double polled = threadCpuSeconds() - c0;
       s.tick(t += 1.0 / 30);
       const double c = threadCpuSeconds() - c0;
       worst = std::max(worst, c);
@@ -149,6 +211,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
       lastNormal = !(first && swappedBefore);
       if (!lastNormal) {
         afterSwap += c;
+        afterSwapPoll += polled;
         ++afterSwaps;
         continue;
       }
@@ -170,6 +233,8 @@ void BM_CycleDuringReload(benchmark::State& state) {
   const double after = afterSwap / static_cast<double>(std::max(1L, afterSwaps));
   state.counters["after_swap_cycle_us"] = 1e6 * after;
   state.counters["after_swap_ratio"] = after / mean;
+  state.counters["after_swap_poll_us"] =  // of after_swap_cycle_us: the poll that asks
+      1e6 * afterSwapPoll / static_cast<double>(std::max(1L, afterSwaps));
   state.counters["longest_ratio"] = longest / mean;
   state.counters["cycles_per_reload"] =
       static_cast<double>(normalCycles + afterSwaps) / n + 2;  // and those two
