@@ -82,9 +82,7 @@ class Reloader {
 
  private:
   void run();  // the worker
-  // Makes the job. `waiting`: the caller waits for it (check, reloadAll), so the worker is woken
-  // at once; poll's request is picked up by the worker looking for it (see run()).
-  bool request(bool all, bool waiting);
+  bool request(bool all);
   void waitIdle();
   bool apply(std::ostream& log, std::string* message);
   void record(ReloadResult& applied);  // the worker: its own view after a swap
@@ -107,8 +105,6 @@ class Reloader {
   std::unique_ptr<ReloadResult> spent_;  // the last one applied, for the worker to release
   std::atomic<bool> ready_{false};
   bool busy_ = false, stop_ = false;
-  bool asleep_ = false;  // the worker waits to be woken (it stopped looking for a request)
-  std::chrono::steady_clock::time_point due_{};  // when poll may ask for the next check
   std::chrono::steady_clock::time_point last_{};
 
   std::mutex watchMutex_;  // the watcher: the worker's, and watchLuaSkill's

@@ -31,7 +31,6 @@ Reloader::Reloader(std::vector<TeamRuntime*> teams)
     }
   }
   last_ = std::chrono::steady_clock::now();
-  due_ = last_;
   worker_ = std::thread([this] { run(); });
 }
 
@@ -58,24 +57,10 @@ bool Reloader::watchLuaSkill(const std::string& path, Diagnostics& diag) {
 
 // The worker: waits for a request, checks the files, builds; the result waits in result_ for
 // the loop thread. It never touches a team's tables, programs or robots, only its copies.
-//
-// poll's request does not wake it: waking a sleeping thread cost the loop thread 10-25 us of
-// CPU time in the cycle that asked (the futex wake and the other core's wake-up, in the kernel;
-// docs/reload.md, "Figures"). So from the time poll may ask (due_), the worker looks for a
-// request itself every kLookEvery, for kLookFor (a slow loop's cycle or two): those wake-ups are
-// on its own core. Then it sleeps until woken, as check and reloadAll always do.
 void Reloader::run() {
-  constexpr auto kLookEvery = std::chrono::microseconds(500);
-  constexpr auto kLookFor = std::chrono::milliseconds(100);
-  const auto asked = [&] { return stop_ || job_; };
   std::unique_lock lock(mutex_);
   for (;;) {
-    wake_.wait_until(lock, due_, asked);
-    for (const auto end = due_ + kLookFor; !asked() && std::chrono::steady_clock::now() < end;)
-      wake_.wait_for(lock, kLookEvery, asked);
-    asleep_ = !asked();
-    wake_.wait(lock, asked);
-    asleep_ = false;
+    wake_.wait(lock, [&] { return stop_ || job_; });
     if (stop_) return;
     std::unique_ptr<ReloadJob> job = std::move(job_);
     std::unique_ptr<ReloadResult> spent = std::move(spent_);
@@ -146,12 +131,9 @@ void Reloader::record(ReloadResult& applied) {
   std::swap(luaSkills_, applied.luaSkills);
 }
 
-bool Reloader::request(bool all, bool waiting) {
+bool Reloader::request(bool all) {
   std::lock_guard lock(mutex_);
   if (busy_ || ready_) return false;
-  due_ = std::chrono::steady_clock::now() +
-         std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::duration<double>(std::min(interval, 3600.0)));
   job_ = std::make_unique<ReloadJob>();
   job_->all = all;
   for (const Role& r : roles_) {  // robots and programs: read here, on the thread that changes them
@@ -162,7 +144,7 @@ bool Reloader::request(bool all, bool waiting) {
     job_->players.push_back(lineages.size());
   }
   busy_ = true;
-  if (waiting || asleep_) wake_.notify_one();
+  wake_.notify_one();
   return true;
 }
 
@@ -175,8 +157,7 @@ bool Reloader::poll(std::ostream& log) {
   writeLog(log);                                   // the last swap's line
   if (ready_ && apply(log, nullptr)) return true;  // the next check waits for the next cycle
   auto now = std::chrono::steady_clock::now();
-  if (std::chrono::duration<double>(now - last_).count() >= interval && request(false, false))
-    last_ = now;
+  if (std::chrono::duration<double>(now - last_).count() >= interval && request(false)) last_ = now;
   return false;
 }
 
@@ -185,7 +166,7 @@ bool Reloader::check(std::ostream& log) {
   writeLog(log);
   const bool pending = ready_ && apply(log, nullptr);  // a build poll() started
   writeLog(log);
-  request(false, true);
+  request(false);
   waitIdle();
   last_ = std::chrono::steady_clock::now();
   const bool now = ready_ && apply(log, nullptr);
@@ -198,7 +179,7 @@ bool Reloader::reloadAll(std::string& message) {
   waitIdle();
   if (ready_) apply(log, nullptr);
   writeLog(log);
-  request(true, true);
+  request(true);
   waitIdle();
   const bool swapped = apply(log, &message);
   writeLog(log);  // the message says it all

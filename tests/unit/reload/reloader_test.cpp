@@ -219,26 +219,3 @@ TEST_CASE("reloader: a rebuild that throws is rejected and the worker keeps serv
   CHECK(reloader.check(ok));
   CHECK(t.team->program("striker") != before);
 }
-
-// poll's request is picked up by the worker looking for it for a while after the last check
-// (no wake-up from the loop thread); after that the worker sleeps and the request wakes it.
-TEST_CASE("reloader: poll's request reaches a worker that stopped looking for one", "[reload]") {
-  Team t(1);
-  Reloader reloader({t.team.get()});
-  reloader.interval = 0;
-  auto before = t.team->program("striker");
-  std::ostringstream log;
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // longer than the worker looks
-  t.files.write(
-      "shared.xml",
-      R"(<root main_tree_to_execute="M"><BehaviorTree ID="M"><Act name="A"/></BehaviorTree></root>)");
-  bool swapped = false;
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (!swapped && std::chrono::steady_clock::now() < give_up) {
-    swapped = reloader.poll(log);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  CHECK(swapped);
-  CHECK(t.team->program("striker") != before);
-  CHECK(t.team->program("striker")->nodes().size() == 2);  // the main tree and its Act
-}
