@@ -35,7 +35,7 @@ class Reloader {
   Reloader(const Reloader&) = delete;
   Reloader& operator=(const Reloader&) = delete;
 
-  // Seconds between two file checks by the worker.
+  // Seconds between two file checks by the worker (at least 1 ms); poll passes a change on.
   double interval = 0.2;
 
   // Also watches a Lua skill file (loadLuaSkill) registered in the registry of the teams: on
@@ -45,11 +45,16 @@ class Reloader {
 
   // Loop thread, between cycles; never blocks on a build. Swaps in a result the worker finished
   // (true when programs or tactics were replaced; errors go to `log` at once, the line that
-  // says what was reloaded at the next poll: writing it is not the swap's cycle's work) and asks
-  // the worker to check the files when `interval` has passed.
+  // says what was reloaded at the next poll: writing it is not the swap's cycle's work) and,
+  // when the worker saw a file change, hands it what it needs to build.
   bool poll(std::ostream& log);
   // A finished result waits for the next poll, which swaps it in.
   bool pending() const { return ready_; }
+  // The worker is building (or checking for check/reloadAll) a job it was handed.
+  bool building() const {
+    std::lock_guard lock(mutex_);
+    return busy_;
+  }
   // Checks now and waits for the build (tests, benchmarks), then swaps like poll; the log line
   // of its swap is written before it returns.
   bool check(std::ostream& log);
@@ -82,7 +87,9 @@ class Reloader {
 
  private:
   void run();  // the worker
-  bool request(bool all);
+  // Makes the worker's job. `waiting`: the caller waits for it (check, reloadAll) and wakes the
+  // worker; poll's request answers a worker that is looking for it (see run()).
+  bool request(bool all, bool waiting);
   void waitIdle();
   bool apply(std::ostream& log, std::string* message);
   void record(ReloadResult& applied);  // the worker: its own view after a swap
@@ -91,9 +98,10 @@ class Reloader {
   std::vector<TeamRuntime*> teams_;
   Stats stats_;
   Diagnostics lastErrors_;
-  std::string unwritten_;  // the last swap's log line, until the next poll writes it
+  std::string unwritten_;   // the last swap's log line, until the next poll writes it
+  double intervalSet_ = 0;  // `interval` as last passed to the worker (interval_)
 
-  std::mutex mutex_;  // everything below, between the loop thread and the worker
+  mutable std::mutex mutex_;  // everything below, between the loop thread and the worker
   std::condition_variable wake_, done_;
   std::vector<Role> roles_;
   std::vector<LuaSkill> luaSkills_;
@@ -105,7 +113,9 @@ class Reloader {
   std::unique_ptr<ReloadResult> spent_;  // the last one applied, for the worker to release
   std::atomic<bool> ready_{false};
   bool busy_ = false, stop_ = false;
-  std::chrono::steady_clock::time_point last_{};
+  bool asleep_ = false;              // the worker stopped looking for the job it wants
+  std::atomic<bool> wanted_{false};  // the worker saw a change and wants a job from poll
+  std::atomic<double> interval_;     // `interval`, as the loop thread last set it
 
   std::mutex watchMutex_;  // the watcher: the worker's, and watchLuaSkill's
   std::unique_ptr<FileWatcher> watcher_;

@@ -30,7 +30,7 @@ Reloader::Reloader(std::vector<TeamRuntime*> teams)
       roles_.push_back(std::move(r));
     }
   }
-  last_ = std::chrono::steady_clock::now();
+  interval_ = intervalSet_ = interval;
   worker_ = std::thread([this] { run(); });
 }
 
@@ -55,23 +55,63 @@ bool Reloader::watchLuaSkill(const std::string& path, Diagnostics& diag) {
   return true;
 }
 
-// The worker: waits for a request, checks the files, builds; the result waits in result_ for
-// the loop thread. It never touches a team's tables, programs or robots, only its copies.
+// The worker: checks the files every `interval` on its own (so that the loop thread never wakes
+// it: waking a sleeping thread cost the loop thread 8-25 us of CPU time in the cycle that did,
+// measured), and when one changed asks the loop thread, through wanted_, for a job: a snapshot
+// of the robots' programs and lineages, which only the loop thread may read. It looks for the
+// job every kLookEvery for kLookFor (a slow loop's cycle or two) and then sleeps until woken.
+// It builds the job; the result waits in result_ for the loop thread. It never touches a team's
+// tables, programs or robots, only its copies.
 void Reloader::run() {
+  using namespace std::chrono;
+  constexpr auto kLookEvery = microseconds(500);
+  constexpr auto kLookFor = milliseconds(200);
+  constexpr auto kSlice = milliseconds(100);  // a changed interval takes effect within it
+  const auto asked = [&] { return stop_ || job_ != nullptr; };
+  std::vector<std::string> seen;  // changed files the job asked for will build
+  auto lastCheck = steady_clock::now(), seenAt = lastCheck;
   std::unique_lock lock(mutex_);
   for (;;) {
-    wake_.wait(lock, [&] { return stop_ || job_; });
+    const auto every = duration_cast<steady_clock::duration>(
+        duration<double>(std::clamp(interval_.load(), 0.001, 3600.0)));
+    wake_.wait_until(lock, std::min(lastCheck + every, steady_clock::now() + kSlice), asked);
     if (stop_) return;
-    std::unique_ptr<ReloadJob> job = std::move(job_);
+    // The last swap's leftovers (old programs, fresh nodes it did not use) are released here,
+    // after the worker's view of the roles became what it swapped in.
     std::unique_ptr<ReloadResult> spent = std::move(spent_);
     if (spent) record(*spent);
+    if (!job_) {
+      if (steady_clock::now() - lastCheck < every || !seen.empty()) continue;
+      lock.unlock();
+      spent.reset();
+      {
+        std::lock_guard w(watchMutex_);
+        seen = watcher_->changed();
+      }
+      lastCheck = seenAt = steady_clock::now();
+      lock.lock();
+      if (seen.empty()) continue;
+      wanted_ = true;
+      for (const auto end = steady_clock::now() + kLookFor; !asked() && steady_clock::now() < end;)
+        wake_.wait_for(lock, kLookEvery, asked);
+      asleep_ = !asked();
+      wake_.wait(lock, asked);
+      asleep_ = false;
+      if (stop_) return;
+    }
+    std::unique_ptr<ReloadJob> job = std::move(job_);
     lock.unlock();
-    spent.reset();  // the last swap's leftovers: old programs, fresh nodes it did not use
+    spent.reset();
     {
       std::lock_guard w(watchMutex_);
       job->changed = watcher_->changed();
     }
-    job->seen = std::chrono::steady_clock::now();
+    lastCheck = steady_clock::now();
+    job->seen = seen.empty() ? lastCheck : seenAt;  // when the change was first seen
+    for (std::string& f : seen)
+      if (std::find(job->changed.begin(), job->changed.end(), f) == job->changed.end())
+        job->changed.push_back(std::move(f));
+    seen.clear();
     lock.lock();
     std::unique_ptr<ReloadResult> result;
     if (!job->all && job->changed.empty()) {
@@ -112,11 +152,13 @@ void Reloader::run() {
     busy_ = false;
     ready_ = true;
     done_.notify_all();
+    // The next check an interval after this one's end: not in the cycle that swaps this result.
+    lastCheck = steady_clock::now();
   }
 }
 
 // What the worker builds from (role definitions and files, registries, Lua skill ids) becomes
-// what the applied result built, when the worker takes its next job: nothing of it is the
+// what the applied result built, when the worker next wakes: nothing of it is the
 // robots', so the swap does not spend the loop thread's time on it. Swaps: what they held is
 // released with the result.
 void Reloader::record(ReloadResult& applied) {
@@ -131,9 +173,10 @@ void Reloader::record(ReloadResult& applied) {
   std::swap(luaSkills_, applied.luaSkills);
 }
 
-bool Reloader::request(bool all) {
+bool Reloader::request(bool all, bool waiting) {
   std::lock_guard lock(mutex_);
   if (busy_ || ready_) return false;
+  wanted_ = false;
   job_ = std::make_unique<ReloadJob>();
   job_->all = all;
   for (const Role& r : roles_) {  // robots and programs: read here, on the thread that changes them
@@ -144,7 +187,7 @@ bool Reloader::request(bool all) {
     job_->players.push_back(lineages.size());
   }
   busy_ = true;
-  wake_.notify_one();
+  if (waiting || asleep_) wake_.notify_one();  // else the worker is looking for the job
   return true;
 }
 
@@ -156,8 +199,8 @@ void Reloader::waitIdle() {
 bool Reloader::poll(std::ostream& log) {
   writeLog(log);                                   // the last swap's line
   if (ready_ && apply(log, nullptr)) return true;  // the next check waits for the next cycle
-  auto now = std::chrono::steady_clock::now();
-  if (std::chrono::duration<double>(now - last_).count() >= interval && request(false)) last_ = now;
+  if (interval != intervalSet_) interval_ = intervalSet_ = interval;  // a line the worker reads
+  if (wanted_) request(false, false);  // the worker saw a change: the job it needs
   return false;
 }
 
@@ -166,9 +209,8 @@ bool Reloader::check(std::ostream& log) {
   writeLog(log);
   const bool pending = ready_ && apply(log, nullptr);  // a build poll() started
   writeLog(log);
-  request(false);
+  request(false, true);
   waitIdle();
-  last_ = std::chrono::steady_clock::now();
   const bool now = ready_ && apply(log, nullptr);
   writeLog(log);
   return pending || now;
@@ -179,7 +221,7 @@ bool Reloader::reloadAll(std::string& message) {
   waitIdle();
   if (ready_) apply(log, nullptr);
   writeLog(log);
-  request(true);
+  request(true, true);
   waitIdle();
   const bool swapped = apply(log, &message);
   writeLog(log);  // the message says it all

@@ -98,7 +98,11 @@ struct EditedTeam {
   }
   void awaitResult() {
     t.files.write("big.xml", tree(R"(<Act name="E" value="2"/>)"));
-    CHECK_FALSE(reloader.poll(log));  // asks the worker to check the files
+    // The worker sees the change on its own; a poll hands it the job it then asks for.
+    for (int waited = 0; !reloader.building() && !reloader.pending() && waited < 10000; ++waited) {
+      CHECK_FALSE(reloader.poll(log));
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
     for (int waited = 0; !reloader.pending() && waited < 10000; ++waited)
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     REQUIRE(reloader.pending());
