@@ -71,19 +71,25 @@ void Reloader::run() {
   std::vector<std::string> seen;  // changed files the job asked for will build
   auto lastCheck = steady_clock::now(), seenAt = lastCheck;
   std::unique_lock lock(mutex_);
+  // The last swap's leftovers (old programs, fresh nodes it did not use) are released here, after
+  // the worker's view of the roles became what it swapped in: before any job is built.
+  const auto releaseSpent = [&] {
+    if (std::unique_ptr<ReloadResult> spent = std::move(spent_)) {
+      record(*spent);
+      lock.unlock();
+      spent.reset();  // not under the mutex: it may hold a whole program
+      lock.lock();
+    }
+  };
   for (;;) {
     const auto every = duration_cast<steady_clock::duration>(
         duration<double>(std::clamp(interval_.load(), 0.001, 3600.0)));
     wake_.wait_until(lock, std::min(lastCheck + every, steady_clock::now() + kSlice), asked);
     if (stop_) return;
-    // The last swap's leftovers (old programs, fresh nodes it did not use) are released here,
-    // after the worker's view of the roles became what it swapped in.
-    std::unique_ptr<ReloadResult> spent = std::move(spent_);
-    if (spent) record(*spent);
+    releaseSpent();
     if (!job_) {
-      if (steady_clock::now() - lastCheck < every || !seen.empty()) continue;
+      if (steady_clock::now() - lastCheck < every) continue;
       lock.unlock();
-      spent.reset();
       {
         std::lock_guard w(watchMutex_);
         seen = watcher_->changed();
@@ -98,10 +104,10 @@ void Reloader::run() {
       wake_.wait(lock, asked);
       asleep_ = false;
       if (stop_) return;
+      releaseSpent();  // a result swapped in while the worker waited for this job
     }
     std::unique_ptr<ReloadJob> job = std::move(job_);
     lock.unlock();
-    spent.reset();
     {
       std::lock_guard w(watchMutex_);
       job->changed = watcher_->changed();
@@ -198,7 +204,7 @@ void Reloader::waitIdle() {
 
 bool Reloader::poll(std::ostream& log) {
   writeLog(log);                                   // the last swap's line
-  if (ready_ && apply(log, nullptr)) return true;  // the next check waits for the next cycle
+  if (ready_ && apply(log, nullptr)) return true;  // the swap is this cycle's work
   if (interval != intervalSet_) interval_ = intervalSet_ = interval;  // a line the worker reads
   if (wanted_) request(false, false);  // the worker saw a change: the job it needs
   return false;
