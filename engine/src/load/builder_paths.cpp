@@ -2,6 +2,7 @@
 // (docs/reload.md, the matching rule).
 #include "load/builder_impl.hpp"
 
+#include <algorithm>
 #include <charconv>
 
 namespace libero {
@@ -22,16 +23,29 @@ std::string_view instanceName(const NodeDef& d) {
   return tag;
 }
 
-// Appends `name`, or `name#k` when k-1 earlier siblings share the name, to the parent's path.
-void appendPath(std::string& out, std::string_view parentPath, std::string_view name, int ordinal) {
-  if (!parentPath.empty()) out.append(parentPath).push_back('/');
-  out.append(name);
-  if (ordinal > 0) {
-    char digits[16];
-    const auto end = std::to_chars(digits, digits + sizeof digits, ordinal).ptr;
-    out.push_back('#');
-    out.append(digits, end);
+// A child's path: the parent's, '/', the name, and `#k` when k-1 earlier siblings share the name
+// (ordinal 0: the name is unique). Written into room the caller sized with pathLength: a build
+// writes one per node, and appending piece by piece to a string was a tenth of the build.
+std::size_t digits(int ordinal) {
+  std::size_t n = 1;
+  for (; ordinal >= 10; ordinal /= 10) ++n;
+  return n;
+}
+std::size_t pathLength(std::string_view parentPath, std::string_view name, int ordinal) {
+  return (parentPath.empty() ? 0 : parentPath.size() + 1) + name.size() +
+         (ordinal > 0 ? 1 + digits(ordinal) : 0);
+}
+char* writePath(char* out, std::string_view parentPath, std::string_view name, int ordinal) {
+  if (!parentPath.empty()) {
+    out = std::copy(parentPath.begin(), parentPath.end(), out);
+    *out++ = '/';
   }
+  out = std::copy(name.begin(), name.end(), out);
+  if (ordinal > 0) {
+    *out++ = '#';
+    out = std::to_chars(out, out + digits(ordinal), ordinal).ptr;
+  }
+  return out;
 }
 
 }  // namespace
@@ -46,8 +60,9 @@ std::string Builder::childPath(std::string_view parentPath, const std::vector<No
       if (j < i) ++before;
     }
   }
-  std::string path;
-  appendPath(path, parentPath, name, same > 1 ? before + 1 : 0);
+  const int ordinal = same > 1 ? before + 1 : 0;
+  std::string path(pathLength(parentPath, name, ordinal), '\0');
+  writePath(path.data(), parentPath, name, ordinal);
   return path;
 }
 
@@ -69,14 +84,17 @@ ChildPaths::ChildPaths(std::string_view parentPath, const std::vector<NodeDef>& 
     while (k < names.size() && names[k].text != name) ++k;
     if (k == names.size()) names.push_back({name, 0});
     of[i] = {k, ++names[k].count};
-    length += parentPath.size() + 1 + name.size() + 8;  // room for '#' and the ordinal
   }
-  text_.reserve(length);
+  for (auto& [k, ordinal] : of) {
+    if (names[k].count == 1) ordinal = 0;  // unique among the siblings: no `#k`
+    length += pathLength(parentPath, names[k].text, ordinal);
+  }
+  text_.resize(length);
   ends_.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Name& name = names[of[i].first];
-    appendPath(text_, parentPath, name.text, name.count > 1 ? of[i].second : 0);
-    ends_.push_back(text_.size());
+  char* out = text_.data();
+  for (const auto& [k, ordinal] : of) {
+    out = writePath(out, parentPath, names[k].text, ordinal);
+    ends_.push_back(static_cast<std::size_t>(out - text_.data()));
   }
 }
 

@@ -10,7 +10,9 @@
 namespace libero {
 
 bool isPortName(std::string_view name) {
-  return !name.empty() && std::isalpha(static_cast<unsigned char>(name[0]));
+  // An ASCII letter, as BT.CPP port names start: std::isalpha is a call into the C library
+  // (and depends on the locale), for every attribute of every node.
+  return !name.empty() && static_cast<unsigned char>((name[0] | 0x20) - 'a') < 26;
 }
 
 std::optional<std::string_view> referencedKey(std::string_view value, std::string_view portName) {
