@@ -46,13 +46,18 @@ struct NodeHooks {
   }
 };
 
-// A port as resolved by the builder: a literal value or a blackboard slot.
+// A port as resolved by the builder: a literal value or a blackboard slot. A program keeps one
+// per port of every node, so it holds views, not copies: the name is the manifest's (the registry
+// outlives every program built from it) and the literal lives in the program's arena.
 struct PortBinding {
-  std::string name;
+  std::string_view name;
   PortDirection direction = PortDirection::Input;
   ValueType type = ValueType::Any;
-  SlotId slot = kNoSlot;  // kNoSlot: literal
-  Value literal;
+  SlotId slot = kNoSlot;                // kNoSlot: literal
+  const Value* literalValue = nullptr;  // set for a literal port only
+  // The literal, or an empty Value for a port bound to a slot (or left unbound by an error).
+  const Value& literal() const { return literalValue ? *literalValue : kNoValue; }
+  static const Value kNoValue;
 };
 
 // A port read at tick time failed (the entry was never written). The node fails.
@@ -75,8 +80,9 @@ template <class T>
 class Input {
  public:
   Input() = default;
-  Input(SlotId slot, T literal, const NodeInfo* node, std::string port)
-      : slot_(slot), literal_(std::move(literal)), node_(node), port_(std::move(port)) {}
+  // `port` is the manifest's port name, which outlives the instance.
+  Input(SlotId slot, T literal, const NodeInfo* node, std::string_view port)
+      : slot_(slot), literal_(std::move(literal)), node_(node), port_(port) {}
   const T& get(const TickContext& ctx) const {
     if (slot_ == kNoSlot) return literal_;
     if (const T* v = ctx.blackboard->get<T>(slot_)) return *v;
@@ -95,14 +101,14 @@ class Input {
 
  private:
   std::string unsetMessage() const {
-    return "input port '" + port_ + "' of " +
+    return "input port '" + std::string(port_) + "' of " +
            (node_ ? std::string(node_->path) : std::string("?")) +
            " reads a blackboard entry that was never written";
   }
   SlotId slot_ = kNoSlot;
   T literal_ = zeroValue<T>();
   const NodeInfo* node_ = nullptr;
-  std::string port_;
+  std::string_view port_;
 };
 
 template <class T>
@@ -150,9 +156,9 @@ class NodeConfig {
     const PortBinding& b = require(port, valueTypeOf<T>());
     T literal = zeroValue<T>();
     if (b.slot == kNoSlot) {
-      if (const T* v = std::get_if<T>(&b.literal)) literal = *v;
+      if (const T* v = std::get_if<T>(&b.literal())) literal = *v;
     }
-    return Input<T>(b.slot, literal, &info_, port);
+    return Input<T>(b.slot, literal, &info_, b.name);
   }
   template <class T>
   Output<T> output(const std::string& port) const {

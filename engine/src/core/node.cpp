@@ -4,6 +4,8 @@
 
 namespace libero {
 
+const Value PortBinding::kNoValue;
+
 NodeConfig::NodeConfig(const NodeInfo& info, const NodeManifest& manifest,
                        std::span<const PortBinding> ports, const ParamTable& params,
                        std::vector<std::unique_ptr<Behavior>> children)

@@ -103,7 +103,7 @@ std::span<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const No
           "output port '" + port.name + "' of '" + manifest.id + "' needs a blackboard reference",
           "write " + port.name + "=\"{" + (looksLikeKey ? text : port.name) + "}\"");
     } else if (auto v = parseLiteral(port.type, text)) {
-      b.literal = std::move(*v);
+      b.literalValue = new (specMemory(sizeof(Value), alignof(Value))) Value(std::move(*v));
     } else {
       diag_.error(where,
                   "'" + text + "' is not a valid " + std::string(toString(port.type)) +

@@ -13,6 +13,7 @@
 #include <memory_resource>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace libero {
@@ -43,8 +44,13 @@ struct NodeSpec {
 // A node of a registered kind: ports bound, children compiled.
 struct KindSpec : NodeSpec {
   const NodeKind* kind = nullptr;
-  std::span<PortBinding> ports;  // constructed in the program's arena by bindPorts
-  ~KindSpec() override { std::destroy(ports.begin(), ports.end()); }
+  // Constructed in the program's arena by bindPorts, as their literals, which hold strings.
+  std::span<PortBinding> ports;
+  ~KindSpec() override {
+    static_assert(std::is_trivially_destructible_v<PortBinding>);
+    for (const PortBinding& p : ports)
+      if (p.literalValue) std::destroy_at(p.literalValue);
+  }
   std::unique_ptr<Behavior> create(const Instantiator& in) const override;
 };
 

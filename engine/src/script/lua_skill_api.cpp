@@ -59,7 +59,7 @@ int declareParam(lua_State* L) {
 const PortBinding* findPort(lua_State* L, const char* name) {
   const LuaSkillModule& m = moduleOf(L);
   for (const PortBinding& b : *m.current.ports)
-    if (std::strcmp(b.name.c_str(), name) == 0) return &b;
+    if (b.name == name) return &b;
   return nullptr;
 }
 
@@ -69,7 +69,7 @@ int input(lua_State* L) {
   const PortBinding* b = findPort(L, name);
   if (!b || b->direction == PortDirection::Output) return luaL_error(L, "no input port '%s'", name);
   if (b->slot == kNoSlot) {
-    pushValue(L, b->literal);
+    pushValue(L, b->literal());
   } else {
     if (!ctx.blackboard->has(b->slot))
       return luaL_error(L, "input port '%s' reads an entry that was never written", name);

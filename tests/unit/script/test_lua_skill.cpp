@@ -6,6 +6,8 @@
 
 #include <libero/behavior.hpp>
 
+#include <deque>
+
 #include <catch2/catch.hpp>
 
 using namespace libero;
@@ -23,6 +25,9 @@ struct SkillRig {
   std::string path;  // info.path views it, as a program's arena
   NodeInfo info;
   std::vector<PortBinding> ports;
+  // What the bindings view, as a program's manifest and arena hold them (deques keep addresses).
+  std::deque<std::string> portNames;
+  std::deque<Value> literals;
   std::unique_ptr<Behavior> node;
 
   explicit SkillRig(const std::string& file) {
@@ -30,10 +35,11 @@ struct SkillRig {
     REQUIRE(diag.empty());
   }
   void bind(const std::string& port, PortDirection dir, ValueType type, const std::string& key) {
-    ports.push_back({port, dir, type, w.slot(key, type), {}});
+    ports.push_back({portNames.emplace_back(port), dir, type, w.slot(key, type), nullptr});
   }
   void literal(const std::string& port, ValueType type, Value v) {
-    ports.push_back({port, PortDirection::Input, type, kNoSlot, std::move(v)});
+    ports.push_back({portNames.emplace_back(port), PortDirection::Input, type, kNoSlot,
+                     &literals.emplace_back(std::move(v))});
   }
   Behavior& make(const std::string& id) {
     const NodeKind* kind = registry.find(id);

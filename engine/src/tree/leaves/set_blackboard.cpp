@@ -49,7 +49,7 @@ class SetBlackboard final : public TreeNode {
     const PortBinding* out = c.binding("output_key");
     if (value) {
       source_ = value->slot;
-      if (const auto* text = std::get_if<std::string>(&value->literal)) text_ = *text;
+      if (const auto* text = std::get_if<std::string>(&value->literal())) text_ = *text;
     }
     if (out) target_ = out->slot;
   }
