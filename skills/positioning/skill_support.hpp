@@ -11,7 +11,8 @@ namespace libero::positioning {
 // Skills need the world model; without one they fail with an error instead of guessing.
 inline bool haveWorld(TickContext& ctx, const NodeInfo& node) {
   if (ctx.world) return true;
-  reportError(ctx, &node, node.id + " needs the world model (TickContext::world is null)");
+  reportError(ctx, &node,
+              std::string(node.id) + " needs the world model (TickContext::world is null)");
   return false;
 }
 

@@ -18,12 +18,13 @@ class Behavior;
 class Expression;
 
 // What a node is in its program: immutable, shared by every robot that runs the program.
+// Its strings are views: their characters live in the program's arena, as the NodeInfo itself
+// (a heap block per node was a fifth of a 10,000-node build's allocations, and three strings
+// were 96 bytes of every node).
 struct NodeInfo {
-  std::string id;    // the node kind ("Sequence", "ApproachBall", a tree or option ID)
-  std::string name;  // the instance name (defaults to the id)
-  // Stable path from the program's root, e.g. "Striker/Attack/ApproachBall". Its characters
-  // live in the program's arena, as the NodeInfo itself (a heap block per node was a fifth of
-  // a 10,000-node build's allocations).
+  std::string_view id;    // the node kind ("Sequence", "ApproachBall", a tree or option ID)
+  std::string_view name;  // the instance name (defaults to the id)
+  // Stable path from the program's root, e.g. "Striker/Attack/ApproachBall".
   std::string_view path;
   SourceLocation where;
   std::uint64_t fingerprint = 0;  // hash of this node's own definition (not its children)
@@ -168,7 +169,8 @@ class NodeConfig {
   Param<T> param(const std::string& name) const {
     ParamId id = params_.find(name);
     if (id == kNoParam)
-      throw std::logic_error("parameter '" + name + "' is not declared by " + info_.id);
+      throw std::logic_error("parameter '" + name + "' is not declared by " +
+                             std::string(info_.id));
     return Param<T>(id);
   }
   std::vector<std::unique_ptr<Behavior>>& children() { return children_; }

@@ -19,8 +19,8 @@ void reportError(TickContext& ctx, const NodeInfo* node, const std::string& mess
   if (ctx.trace) {
     ctx.trace->error(node, message);
   } else {
-    std::fprintf(stderr, "libero: %s%s%s\n", node ? node->where.str().c_str() : "", node ? ": " : "",
-                 message.c_str());
+    std::fprintf(stderr, "libero: %s%s%s\n", node ? node->where.str().c_str() : "",
+                 node ? ": " : "", message.c_str());
   }
 }
 
@@ -41,11 +41,15 @@ Status Behavior::tickHooked(TickContext& ctx) {
   bool fired = false;
   try {
     if (old == Status::Idle) {
-      if (h.failureIf && h.failureIf->test(ctx)) result = Status::Failure, fired = true;
-      else if (h.successIf && h.successIf->test(ctx)) result = Status::Success, fired = true;
-      else if (h.skipIf && h.skipIf->test(ctx)) result = Status::Skipped, fired = true;
+      if (h.failureIf && h.failureIf->test(ctx))
+        result = Status::Failure, fired = true;
+      else if (h.successIf && h.successIf->test(ctx))
+        result = Status::Success, fired = true;
+      else if (h.skipIf && h.skipIf->test(ctx))
+        result = Status::Skipped, fired = true;
     }
-    if (!fired && h.whileTrue && (old == Status::Idle || old == Status::Running) && !h.whileTrue->test(ctx)) {
+    if (!fired && h.whileTrue && (old == Status::Idle || old == Status::Running) &&
+        !h.whileTrue->test(ctx)) {
       if (old == Status::Running) halt(ctx);
       result = Status::Skipped;
       fired = true;
@@ -88,11 +92,14 @@ Status Skill::onTick(TickContext& ctx) {
       default: return status();  // stale SUCCESS/FAILURE: the stateful-leaf rule of BT.CPP
     }
   } catch (const std::exception& e) {
-    reportError(ctx, &info(), std::string("skill ") + info().id + " failed: " + e.what());
+    reportError(ctx, &info(),
+                std::string("skill ") + std::string(info().id) + " failed: " + e.what());
     return Status::Failure;
   }
   if (result == Status::Idle) {
-    reportError(ctx, &info(), "skill " + info().id + " returned IDLE, which is not a result; treated as FAILURE");
+    reportError(ctx, &info(),
+                "skill " + std::string(info().id) +
+                    " returned IDLE, which is not a result; treated as FAILURE");
     return Status::Failure;
   }
   return result;
@@ -103,7 +110,9 @@ void Skill::onHalt(TickContext& ctx) {
   try {
     onHalted(ctx);
   } catch (const std::exception& e) {
-    reportError(ctx, &info(), std::string("skill ") + info().id + " failed while halting: " + e.what());
+    reportError(
+        ctx, &info(),
+        std::string("skill ") + std::string(info().id) + " failed while halting: " + e.what());
   }
 }
 
@@ -112,12 +121,14 @@ Status SyncSkill::onTick(TickContext& ctx) {
   try {
     result = evaluate(ctx);
   } catch (const std::exception& e) {
-    reportError(ctx, &info(), std::string("skill ") + info().id + " failed: " + e.what());
+    reportError(ctx, &info(),
+                std::string("skill ") + std::string(info().id) + " failed: " + e.what());
     return Status::Failure;
   }
   if (result == Status::Running || result == Status::Idle) {
-    reportError(ctx, &info(), "synchronous skill " + info().id + " returned " +
-                                  std::string(toString(result)) + "; treated as FAILURE");
+    reportError(ctx, &info(),
+                "synchronous skill " + std::string(info().id) + " returned " +
+                    std::string(toString(result)) + "; treated as FAILURE");
     return Status::Failure;
   }
   return result;

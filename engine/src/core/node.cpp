@@ -24,10 +24,10 @@ const PortBinding* NodeConfig::binding(std::string_view port) const {
 const PortBinding& NodeConfig::require(const std::string& port, ValueType type) const {
   const PortBinding* b = binding(port);
   if (!b)
-    throw std::logic_error(info_.id + " asks for port '" + port +
+    throw std::logic_error(std::string(info_.id) + " asks for port '" + port +
                            "' that its manifest does not declare");
   if (b->type != type && b->type != ValueType::Any)
-    throw std::logic_error(info_.id + " reads port '" + port + "' as " +
+    throw std::logic_error(std::string(info_.id) + " reads port '" + port + "' as " +
                            std::string(toString(type)) + " but declares it as " +
                            std::string(toString(b->type)));
   return *b;

@@ -81,12 +81,26 @@ Builder::Builder(const Registry& registry, BlackboardSchema& schema, ParamTable&
 
 void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id,
                        std::string_view path) {
-  spec.info.id = id;
-  const AttributeDef* name = def.attribute("name");
-  spec.info.name = name ? name->value : id;
+  // The path, then the name and id as views into it where they are its last segment (they
+  // usually are: a path ends with the instance name, which defaults to the id).
   char* text = static_cast<char*>(data_->arena.allocate(path.size(), 1));
-  spec.info.path = {text, path.size()};
   std::copy(path.begin(), path.end(), text);
+  const std::string_view kept(text, path.size());
+  std::string_view last = kept;
+  if (const auto hash = last.rfind('#');
+      hash != std::string_view::npos &&
+      last.find_first_not_of("0123456789", hash + 1) == std::string_view::npos)
+    last = last.substr(0, hash);  // the `#k` of a name shared by siblings
+  auto keep = [&](std::string_view s) -> std::string_view {
+    if (last.ends_with(s)) return last.substr(last.size() - s.size());
+    char* copy = static_cast<char*>(data_->arena.allocate(s.size(), 1));
+    std::copy(s.begin(), s.end(), copy);
+    return {copy, s.size()};
+  };
+  const AttributeDef* name = def.attribute("name");
+  spec.info.path = kept;
+  spec.info.name = keep(name ? std::string_view(name->value) : std::string_view(id));
+  spec.info.id = spec.info.name == id ? spec.info.name : keep(id);
   spec.info.where = def.where;
   std::uint64_t h = mix(1469598103934665603ull, def.tag);
   // Attributes in name order, so that reordering them does not change the fingerprint. Most

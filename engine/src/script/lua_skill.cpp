@@ -52,7 +52,7 @@ class LuaSkill final : public Skill {
     lua_setfield(L, -2, "inputs");
     lua_rawgeti(L, LUA_REGISTRYINDEX, module_->outputsRef);
     lua_setfield(L, -2, "outputs");
-    lua_pushstring(L, info().name.c_str());
+    lua_pushlstring(L, info().name.data(), info().name.size());
     lua_setfield(L, -2, "name");
     lua_pushlstring(L, info().path.data(), info().path.size());
     lua_setfield(L, -2, "path");

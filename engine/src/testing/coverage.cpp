@@ -3,7 +3,9 @@
 
 namespace libero::testing {
 
-std::string nodeKey(const NodeInfo& node) { return node.where.str() + " node " + node.id; }
+std::string nodeKey(const NodeInfo& node) {
+  return node.where.str() + " node " + std::string(node.id);
+}
 
 Coverage coverageItems(const Program& program, const Behavior& instance) {
   Coverage c;

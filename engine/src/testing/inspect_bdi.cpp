@@ -31,7 +31,8 @@ std::vector<std::string> optionKeys(const Behavior& arbitrator) {
   std::vector<std::string> out;
   if (const Arbitrator* a = asArbitrator(arbitrator))
     for (const auto& o : a->spec().options)
-      out.push_back(o.where.str() + " option " + o.name + " of " + arbitrator.info().name);
+      out.push_back(o.where.str() + " option " + o.name + " of " +
+                    std::string(arbitrator.info().name));
   return out;
 }
 

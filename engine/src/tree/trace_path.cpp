@@ -20,7 +20,10 @@ bool shown(const Behavior& node, bool isRoot) {
 // Appends the path of every running leaf-most node below `node` to `out`.
 void describe(const Behavior& node, bool isRoot, const std::string& prefix, std::string& out) {
   std::string here = prefix;
-  if (shown(node, isRoot)) here += (here.empty() ? "" : "/") + node.info().name;
+  if (shown(node, isRoot)) {
+    if (!here.empty()) here += '/';
+    here += node.info().name;
+  }
   bool any = false;
   for (const auto& c : node.children()) {
     if (c->status() != Status::Running) continue;

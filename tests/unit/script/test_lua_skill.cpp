@@ -22,7 +22,7 @@ struct SkillRig {
   test::ScriptWorld w;
   Registry registry;
   Diagnostics diag;
-  std::string path;  // info.path views it, as a program's arena
+  std::string id, path;  // info's views point into them, as into a program's arena
   NodeInfo info;
   std::vector<PortBinding> ports;
   // What the bindings view, as a program's manifest and arena hold them (deques keep addresses).
@@ -46,8 +46,9 @@ struct SkillRig {
     REQUIRE(kind);
     for (const ParamSpec& s : kind->manifest.params) w.table.declare(s);
     w.refresh();
-    info.id = id;
-    info.name = id;
+    this->id = id;
+    info.id = this->id;
+    info.name = this->id;
     path = "Main/" + id;
     info.path = path;
     NodeConfig config(info, kind->manifest, ports, w.table, {});

@@ -19,14 +19,16 @@ class GoToBall final : public Skill {
 
  private:
   Status onStart(TickContext& ctx) override {
-    moveLog().events.push_back("start:" + info().name);
+    moveLog().events.push_back("start:" + std::string(info().name));
     return onRunning(ctx);
   }
   Status onRunning(TickContext& ctx) override {
     if (ctx.world) ctx.motion->walkTo({ctx.world->ballField.x(), ctx.world->ballField.y(), 0});
     return Status::Running;
   }
-  void onHalted(TickContext&) override { moveLog().events.push_back("halt:" + info().name); }
+  void onHalted(TickContext&) override {
+    moveLog().events.push_back("halt:" + std::string(info().name));
+  }
 };
 
 class GoHome final : public Skill {
@@ -35,7 +37,7 @@ class GoHome final : public Skill {
 
  private:
   Status onStart(TickContext& ctx) override {
-    moveLog().events.push_back("start:" + info().name);
+    moveLog().events.push_back("start:" + std::string(info().name));
     return onRunning(ctx);
   }
   Status onRunning(TickContext& ctx) override {
@@ -46,7 +48,9 @@ class GoHome final : public Skill {
     }
     return Status::Running;
   }
-  void onHalted(TickContext&) override { moveLog().events.push_back("halt:" + info().name); }
+  void onHalted(TickContext&) override {
+    moveLog().events.push_back("halt:" + std::string(info().name));
+  }
 };
 
 }  // namespace
