@@ -26,8 +26,10 @@ std::optional<std::string_view> referencedKey(std::string_view value, std::strin
 
 std::span<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const NodeDef& def,
                                           const std::vector<std::string>& extraAttributes) {
-  auto* bindings = static_cast<PortBinding*>(
-      specMemory(manifest.ports.size() * sizeof(PortBinding), alignof(PortBinding)));
+  auto* bindings = manifest.ports.empty()
+                       ? nullptr
+                       : static_cast<PortBinding*>(specMemory(
+                             manifest.ports.size() * sizeof(PortBinding), alignof(PortBinding)));
   std::size_t bound = 0;
   // One pass over the attributes finds each port's attribute and every unknown one. Most kinds
   // have a few ports: their attributes are noted on the stack.
@@ -245,7 +247,10 @@ std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
   for (auto& f : whenBuilt_) f();
   whenBuilt_.clear();
   if (!diag_.empty() || !data_->root) return nullptr;
-  // Node table in pre-order of the main behaviour.
+  // Node table in pre-order of the main behaviour. Both tables are kept at their size: grown by
+  // doubling, their spare room was 16 bytes per node of a 10,000-node program.
+  data_->specs.shrink_to_fit();
+  data_->nodes.reserve(data_->specs.size());  // every node has a spec
   std::uint32_t index = 0;
   std::vector<const NodeSpec*> stack{data_->root};
   while (!stack.empty()) {

@@ -2,6 +2,8 @@
 // The inside of a Program: one NodeSpec per node, each knowing how to make its Behavior.
 // Formalisms (tree/, fsm/, bdi/) add their own NodeSpec kinds; KindSpec covers every node
 // kind of the registry (built-in tree nodes and skills).
+#include "load/arena.hpp"
+
 #include <libero/behavior.hpp>
 #include <libero/node.hpp>
 #include <libero/params.hpp>
@@ -10,7 +12,6 @@
 
 #include <map>
 #include <memory>
-#include <memory_resource>
 #include <span>
 #include <string>
 #include <type_traits>
@@ -64,7 +65,7 @@ struct ProgramData {
   std::unique_ptr<ScriptCompiler> scripts;  // owns every compiled expression
   // Every spec, constructed in one arena: a build makes one per node, and a heap block each
   // cost an allocation per node and scattered the specs over memory.
-  std::pmr::monotonic_buffer_resource arena;
+  Arena arena;
   std::vector<NodeSpec*> specs;  // constructed in arena; destroyed by ~ProgramData
   ~ProgramData();
 };
