@@ -183,7 +183,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
   Editor editor(s);
   std::ostringstream log;
   double t = 0, normal = 0, swapCycle = 0, beforeSwap = 0, longest = 0, longestOther = 0;
-  double afterSwap = 0, afterSwapPoll = 0;
+  double afterSwap = 0, afterSwapPoll = 0, swapPoll = 0;
   long normalCycles = 0, afterSwaps = 0;
   bool swappedBefore = false;
   for (auto _ : state) {
@@ -199,6 +199,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
       worst = std::max(worst, c);
       if (swapped) {
         swapCycle += c;
+        swapPoll += polled;
         beforeSwap += last;
         if (lastNormal) {  // counted as a normal cycle below: taken back out
           normal -= last;
@@ -227,6 +228,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
   state.counters["swap_cycle_us"] = 1e6 * swapCycle / n;
   state.counters["longest_us"] = 1e6 * longest;
   state.counters["longest_build_cycle_us"] = 1e6 * longestOther;  // while the worker builds
+  state.counters["swap_poll_us"] = 1e6 * swapPoll / n;  // of swap_cycle_us: the swap itself
   state.counters["before_swap_cycle_us"] = 1e6 * beforeSwap / n;
   state.counters["swap_ratio"] = swapCycle / n / mean;
   state.counters["before_swap_ratio"] = beforeSwap / n / mean;

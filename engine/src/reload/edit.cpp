@@ -337,12 +337,13 @@ std::optional<std::size_t> applyEdit(std::unique_ptr<Behavior>& root, InstanceEd
       e.unused.push_back(e.graftParents[op]->replaceChild(plan.grafts[op].index, std::move(old)));
       continue;
     }
-    // A fresh subtree takes an old node's place; the old node ticked: destroyed here.
+    // A fresh subtree takes an old node's place, and the old node takes the fresh one's place in
+    // the edit: it ticked, so the loop thread destroys it, but not in the swap (InstanceEdit).
     std::unique_ptr<Behavior>& fresh = e.subtrees[op - plan.grafts.size()];
     if (!parent)
-      root = std::move(fresh);
+      root.swap(fresh);
     else
-      parent->replaceChild(index, std::move(fresh)).reset();
+      fresh = parent->replaceChild(index, std::move(fresh));
   }
   return kept;
 }
