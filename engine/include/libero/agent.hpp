@@ -97,9 +97,6 @@ class Agent {
   std::shared_ptr<const Program> program_;
   std::shared_ptr<const ProgramLineage> lineage_ = std::make_shared<const ProgramLineage>();
   std::unique_ptr<Behavior> root_;
-  // The nodes the last in-place edit replaced, destroyed by the next tick: freeing them was a
-  // third of the swap's instructions (docs/reload.md, "The swap").
-  std::vector<std::unique_ptr<Behavior>> retired_;
   std::vector<std::pair<ParamId, Value>> overrides_;
   std::uint64_t cycle_ = 0;
   double lastTime_ = 0;

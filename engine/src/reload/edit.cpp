@@ -337,13 +337,12 @@ std::optional<std::size_t> applyEdit(std::unique_ptr<Behavior>& root, InstanceEd
       e.unused.push_back(e.graftParents[op]->replaceChild(plan.grafts[op].index, std::move(old)));
       continue;
     }
-    // A fresh subtree takes an old node's place, and the old node takes the fresh one's place in
-    // the edit: it ticked, so the loop thread destroys it, but not in the swap (InstanceEdit).
+    // A fresh subtree takes an old node's place; the old node ticked: destroyed here.
     std::unique_ptr<Behavior>& fresh = e.subtrees[op - plan.grafts.size()];
     if (!parent)
-      root.swap(fresh);
+      root = std::move(fresh);
     else
-      fresh = parent->replaceChild(index, std::move(fresh));
+      parent->replaceChild(index, std::move(fresh)).reset();
   }
   return kept;
 }

@@ -69,12 +69,9 @@ std::shared_ptr<const EditPlan> planEdit(const Program& from, const Program& to,
 // nodes the grafts and adoptions name.
 struct InstanceEdit {
   std::shared_ptr<const EditPlan> plan;
-  // One per plan->replaces; after applyEdit, the old subtree each replaced. Those ticked on the
-  // loop thread and may hold what belongs to it (a Lua skill's references into its state): the
-  // loop thread destroys them, a tick later (Agent), for the swap to free nothing.
-  std::vector<std::unique_ptr<Behavior>> subtrees;
-  std::vector<Behavior*> graftParents;  // one per plan->grafts
-  std::vector<Behavior*> adopters;      // one per plan->adopts
+  std::vector<std::unique_ptr<Behavior>> subtrees;  // one per plan->replaces
+  std::vector<Behavior*> graftParents;              // one per plan->grafts
+  std::vector<Behavior*> adopters;                  // one per plan->adopts
   // The fresh nodes the grafts put out, never ticked (room reserved here: the swap allocates
   // nothing).
   std::vector<std::unique_ptr<Behavior>> unused;

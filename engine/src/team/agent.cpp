@@ -94,8 +94,6 @@ std::size_t Agent::reloadProgram(const std::shared_ptr<const Program>& program,
                     prepared->fromLineage == lineage_;
   if (fits) {
     if (std::optional<std::size_t> kept = applyEdit(root_, *prepared->edit, *program_, ctx)) {
-      retired_.clear();  // an earlier swap's, if no tick came between
-      retired_.swap(prepared->edit->subtrees);
       // The old program and lineage may be the last references to programs: released with the
       // prepared instance, off the loop thread.
       prepared->oldProgram = std::move(program_);
@@ -125,7 +123,6 @@ void Agent::setOverride(ParamId id, const Value& value) {
 }
 
 Status Agent::tick(double time, const WorldModel* world, TraceSink* trace) {
-  if (!retired_.empty()) retired_.clear();
   blackboard_.sync();
   TickContext ctx = context(time, world, trace);
   if (world) writeWorld(blackboard_, world_, *world);

@@ -110,8 +110,7 @@ TEST_CASE(
     CHECK(prepared.edit->plan->source.back() == -1);  // C is new
     f.journal.events.clear();
     kept[ahead] = agent.reloadProgram(next, {}, ahead ? &prepared : nullptr);
-    // Used only when asked to: then the agent holds what it replaced, and the edit nothing.
-    CHECK(prepared.edit->subtrees.empty() == (ahead == 1));
+    CHECK((prepared.edit->subtrees.front() == nullptr) == (ahead == 1));  // used only when asked to
     agent.tick(0.1, nullptr);
     f.script("B", {Status::Success});
     agent.tick(0.2, nullptr);

@@ -72,8 +72,8 @@ TEST_CASE("reload: editing one node of a big tree keeps every other node's objec
   f.journal.events.clear();
   const std::size_t kept = agent.reloadProgram(next, {}, &prepared);
   CHECK(kept == before.size() - 1);
-  CHECK(f.journal.str() == "halt:E");      // the old E ran: its onHalted ran
-  CHECK(prepared.edit->subtrees.empty());  // the prepared edit was applied
+  CHECK(f.journal.str() == "halt:E");                 // the old E ran: its onHalted ran
+  CHECK(prepared.edit->subtrees.front() == nullptr);  // the prepared edit was applied
 
   const std::vector<Node> after = nodes(agent);
   REQUIRE(after.size() == before.size());
@@ -200,7 +200,7 @@ TEST_CASE("reload: two edits in a row edit the instance the first one left", "[r
   f.journal.events.clear();
   agent.reloadProgram(next, {}, &prepared);
   CHECK(f.journal.str().empty());
-  CHECK(prepared.edit->subtrees.empty());  // applied, not matched afresh
+  CHECK(prepared.edit->subtrees.front() == nullptr);  // applied, not matched afresh
   const std::vector<Node> now = nodes(agent);
   REQUIRE(now.size() == start.size() + 1);
   CHECK(now.back().object == e);
@@ -253,53 +253,6 @@ TEST_CASE("reload: an edit prepared for another instance is not applied; the swa
   CHECK(f.journal.str() == "halt:E");                 // the matching rule, by path
   CHECK(agent.root()->children()[0]->children()[0]->children()[0].get() == c);  // moved leaf
   CHECK(agent.program() == next);
-}
-
-namespace {
-// A running skill that counts its live objects.
-class Counted final : public Skill {
- public:
-  explicit Counted(NodeConfig& c) : Skill(c) { ++alive; }
-  ~Counted() override { --alive; }
-  static inline int alive = 0;
-
- private:
-  Status onStart(TickContext&) override { return Status::Running; }
-  Status onRunning(TickContext&) override { return Status::Running; }
-  void onHalted(TickContext&) override {}
-};
-}  // namespace
-
-TEST_CASE(
-    "reload: the nodes an edit replaces are destroyed at the robot's next tick, not in the "
-    "swap",
-    "[reload]") {
-  Fixture f;
-  NodeManifest m{"Counted", NodeCategory::Action, "counts its objects", {}, {}, "test", 0, 0};
-  m.ports = {inputPort("value", ValueType::Int, "what the edit changes", "0")};
-  REQUIRE(f.registry.addSkill<Counted>(m));
-  auto tree = [](int value) {
-    return R"(<root main_tree_to_execute="M"><BehaviorTree ID="M"><Sequence>)"
-           R"(<Counted name="keep"/><Counted name="edited" value=")" +
-           std::to_string(value) + R"("/></Sequence></BehaviorTree></root>)";
-  };
-  {
-    Agent agent(f.schema, f.params, 1);
-    agent.setProgram(build(f, tree(0)));
-    agent.tick(0.0, nullptr);
-    REQUIRE(Counted::alive == 2);
-    auto next = build(f, tree(1));
-    PreparedInstance prepared = editAhead(agent, agent.program(), next);
-    REQUIRE(prepared.edit->plan->replaces.size() == 1);
-    CHECK(Counted::alive == 3);  // the fresh `edited`, made ahead
-    agent.reloadProgram(next, {}, &prepared);
-    CHECK(prepared.edit->subtrees.empty());
-    prepared = {};               // as the worker releases the result
-    CHECK(Counted::alive == 3);  // the old `edited` waits for the loop thread's next tick
-    agent.tick(0.1, nullptr);
-    CHECK(Counted::alive == 2);
-  }
-  CHECK(Counted::alive == 0);
 }
 
 TEST_CASE("reload: an edit whose nodes are not where the plan says changes nothing", "[reload]") {
@@ -380,7 +333,7 @@ TEST_CASE("reload: an edit inside a grafted subtree is made before the subtree m
   f.journal.events.clear();
   agent.reloadProgram(next, {}, &prepared);
   CHECK(f.journal.str().empty());  // E is not halted
-  CHECK(prepared.edit->subtrees.empty());
+  CHECK(prepared.edit->subtrees.front() == nullptr);
   const std::vector<Node> now = nodes(agent);
   REQUIRE(now.size() == 10);  // M, top, s0, a, s1, n, b, E, c, z
   CHECK(now[0].object == before[0].object);
