@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include <pthread.h>
 #include <sched.h>
@@ -77,6 +78,18 @@ struct Setup {
   void tick(double t) {
     for (auto& r : team->robots()) r.agent->tick(t, nullptr);
   }
+  // The same, returning the longest robot's tick (wall seconds, steady clock: 30 ns a read,
+  // where the thread's CPU clock is a system call).
+  double tickLongest(double t) {
+    double longest = 0;
+    for (auto& r : team->robots()) {
+      const auto t0 = std::chrono::steady_clock::now();
+      r.agent->tick(t, nullptr);
+      longest = std::max(
+          longest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    return longest;
+  }
 };
 
 // The editor: another process in a match, here a thread on another core than the loop thread,
@@ -124,6 +137,12 @@ class Editor {
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
 
 double threadCpuSeconds() {
   timespec ts{};
@@ -185,6 +204,10 @@ void BM_CycleDuringReload(benchmark::State& state) {
   double t = 0, normal = 0, swapCycle = 0, beforeSwap = 0, longest = 0, longestOther = 0;
   double afterSwap = 0, afterSwapPoll = 0, swapPoll = 0;
   long normalCycles = 0, afterSwaps = 0;
+  // The longest robot tick of each cycle, by kind of cycle (medians: a tick is short enough
+  // for one preemption to be most of a mean).
+  std::vector<double> normalTick, swapTick, beforeSwapTick, afterSwapTick;
+  double lastTick = 0;
   bool swappedBefore = false;
   for (auto _ : state) {
     editor.ask();
@@ -194,10 +217,13 @@ void BM_CycleDuringReload(benchmark::State& state) {
       const double c0 = threadCpuSeconds();
       const bool swapped = reloader.poll(log);
       const double polled = threadCpuSeconds() - c0;
-      s.tick(t += 1.0 / 30);
+      const double tick = s.tickLongest(t += 1.0 / 30);
       const double c = threadCpuSeconds() - c0;
       worst = std::max(worst, c);
       if (swapped) {
+        swapTick.push_back(tick);
+        beforeSwapTick.push_back(lastTick);
+        if (lastNormal) normalTick.pop_back();
         swapCycle += c;
         swapPoll += polled;
         beforeSwap += last;
@@ -209,13 +235,16 @@ void BM_CycleDuringReload(benchmark::State& state) {
         break;
       }
       last = c;
+      lastTick = tick;
       lastNormal = !(first && swappedBefore);
       if (!lastNormal) {
+        afterSwapTick.push_back(tick);
         afterSwap += c;
         afterSwapPoll += polled;
         ++afterSwaps;
         continue;
       }
+      normalTick.push_back(tick);
       normal += c;
       ++normalCycles;
       longestOther = std::max(longestOther, c);
@@ -238,6 +267,14 @@ void BM_CycleDuringReload(benchmark::State& state) {
   state.counters["after_swap_poll_us"] =  // of after_swap_cycle_us: the poll that asks
       1e6 * afterSwapPoll / static_cast<double>(std::max(1L, afterSwaps));
   state.counters["longest_ratio"] = longest / mean;
+  // Issue #10's figure in DESIGN.md's words, where a tick is one robot's and the swap happens
+  // between ticks: the longest tick of the swap cycle (and of its neighbours) against the
+  // longest tick of a normal cycle.
+  const double tickMedian = median(normalTick);
+  state.counters["tick_us"] = 1e6 * tickMedian;
+  state.counters["swap_tick_ratio"] = median(swapTick) / tickMedian;
+  state.counters["before_swap_tick_ratio"] = median(beforeSwapTick) / tickMedian;
+  state.counters["after_swap_tick_ratio"] = median(afterSwapTick) / tickMedian;
   state.counters["cycles_per_reload"] =
       static_cast<double>(normalCycles + afterSwaps) / n + 2;  // and those two
 }
