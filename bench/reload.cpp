@@ -1,6 +1,6 @@
-// Hot reload figures: save -> live latency for a 1,000-node program, and the longest cycle
-// during a reload vs a normal cycle. The build runs on the reloader's worker thread; the loop
-// thread's cycles only poll, and one of them swaps the finished program in.
+// Hot reload figures: save -> live latency for a 1,000-node program, and the longest cycle and
+// robot tick during a reload vs a normal cycle's. The build runs on the reloader's worker thread;
+// the loop thread's cycles only poll, and one of them swaps the finished program in.
 #include <libero/match.hpp>
 #include <libero/reloader.hpp>
 
