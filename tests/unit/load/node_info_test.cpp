@@ -10,16 +10,17 @@ using libero::test::Fixture;
 TEST_CASE("Every node keeps its id, name and path, whether or not the path ends with them",
           "[load][builder]") {
   Fixture f;
-  REQUIRE(f.load("<root><BehaviorTree ID=\"Main\">\n"
-                 "  <Sequence>\n"
-                 "    <Act/>\n"
-                 "    <Act/>\n"
-                 "    <Act name=\"kick\"/>\n"
-                 "    <Action ID=\"Act\" name=\"a#1\"/>\n"
-                 "    <Action ID=\"Act\" name=\"Ac\"/>\n"
-                 "    <Act name=\"ct\"/>\n"
-                 "  </Sequence>\n"
-                 "</BehaviorTree></root>"));
+  REQUIRE(
+      f.load("<root><BehaviorTree ID=\"Main\">\n"
+             "  <Sequence>\n"
+             "    <Act/>\n"
+             "    <Act/>\n"
+             "    <Act name=\"kick\"/>\n"
+             "    <Action ID=\"Act\" name=\"a#1\"/>\n"
+             "    <Action ID=\"Act\" name=\"Ac\"/>\n"
+             "    <Act name=\"ct\"/>\n"
+             "  </Sequence>\n"
+             "</BehaviorTree></root>"));
   struct Expected {
     std::string_view id, name, path;
   };
