@@ -194,7 +194,8 @@ BENCHMARK(BM_CycleNormal)->Unit(benchmark::kMicrosecond);
 // one and the first), the cycle that swapped, the cycle just before it (the one in which the
 // worker finishes), the cycle just after the last swap (the first of an iteration: it writes the
 // swap's log line), the longest cycle of the reload, the longest cycle while the worker built,
-// and ratios to the normal cycle.
+// and ratios to the normal cycle. Robot ticks (steady clock) are compared with those of 4,000
+// cycles run first with hot reload on and nothing edited.
 void BM_CycleDuringReload(benchmark::State& state) {
   Setup s;
   Reloader reloader({s.team.get()});
@@ -209,9 +210,17 @@ void BM_CycleDuringReload(benchmark::State& state) {
   std::vector<double> normalTick, swapTick, beforeSwapTick, afterSwapTick;
   double lastTick = 0;
   bool swappedBefore = false;
+  // The baseline: cycles of the same match with hot reload on but nothing edited (the worker
+  // only checks the files): the longest robot tick of each.
+  std::vector<double> idleTick(4000);
+  for (double& tick : idleTick) {
+    reloader.poll(log);
+    tick = s.tickLongest(t += 1.0 / 30);
+  }
+  std::vector<double> reloadLongest;  // per reload: its longest robot tick, swap cycle included
   for (auto _ : state) {
     editor.ask();
-    double worst = 0, last = 0;
+    double worst = 0, last = 0, longestTick = 0;
     bool lastNormal = false;
     for (bool first = true;; first = false) {
       const double c0 = threadCpuSeconds();
@@ -220,7 +229,9 @@ void BM_CycleDuringReload(benchmark::State& state) {
       const double tick = s.tickLongest(t += 1.0 / 30);
       const double c = threadCpuSeconds() - c0;
       worst = std::max(worst, c);
+      longestTick = std::max(longestTick, tick);
       if (swapped) {
+        reloadLongest.push_back(longestTick);
         swapTick.push_back(tick);
         beforeSwapTick.push_back(lastTick);
         if (lastNormal) normalTick.pop_back();
@@ -275,8 +286,20 @@ void BM_CycleDuringReload(benchmark::State& state) {
   state.counters["swap_tick_ratio"] = median(swapTick) / tickMedian;
   state.counters["before_swap_tick_ratio"] = median(beforeSwapTick) / tickMedian;
   state.counters["after_swap_tick_ratio"] = median(afterSwapTick) / tickMedian;
-  state.counters["cycles_per_reload"] =
-      static_cast<double>(normalCycles + afterSwaps) / n + 2;  // and those two
+  // Issue #10's figure literally: the longest tick during a reload (edit to swap) against the
+  // longest tick of as many cycles with nothing to reload, and the median tick while the worker
+  // builds against an idle one.
+  const double perReload = static_cast<double>(normalCycles + afterSwaps) / n + 2;  // and those two
+  const auto window = static_cast<std::size_t>(perReload + 0.5);
+  std::vector<double> idleLongest;  // the longest of each run of `window` idle cycles
+  for (std::size_t i = 0; i + window <= idleTick.size(); i += window)
+    idleLongest.push_back(
+        *std::max_element(idleTick.begin() + static_cast<std::ptrdiff_t>(i),
+                          idleTick.begin() + static_cast<std::ptrdiff_t>(i + window)));
+  state.counters["idle_tick_us"] = 1e6 * median(idleTick);
+  state.counters["build_tick_ratio"] = tickMedian / median(idleTick);
+  state.counters["longest_tick_ratio"] = median(reloadLongest) / median(idleLongest);
+  state.counters["cycles_per_reload"] = perReload;
 }
 BENCHMARK(BM_CycleDuringReload)->Unit(benchmark::kMillisecond);
 
