@@ -4,6 +4,7 @@
 #include "testing/yaml_util.hpp"
 
 #include <filesystem>
+#include <optional>
 
 namespace libero::testing {
 
@@ -16,6 +17,21 @@ std::string resolvePath(const std::string& scenarioFile, const std::string& p) {
   return (fs::path(scenarioFile).parent_path() / p).lexically_normal().string();
 }
 
+// The file a key of the scenario names, resolved against the scenario's folder; a missing one is
+// reported where the scenario names it (a load error later would know only the path).
+std::optional<std::string> existingFile(const YAML::Node& n, const std::string& file,
+                                        const std::string& key, Diagnostics& diag) {
+  const auto t = text(n, file, key, diag);
+  if (!t) return std::nullopt;
+  std::string path = resolvePath(file, *t);
+  if (!fs::exists(path)) {
+    diag.error(at(file, n), key + " file '" + *t + "' does not exist",
+               "paths are relative to the scenario's folder: " + path);
+    return std::nullopt;
+  }
+  return path;
+}
+
 void readRun(const YAML::Node& n, const std::string& file, ScenarioData& d, Diagnostics& diag) {
   if (!n.IsMap()) {
     diag.error(at(file, n), "run is a map: {role: FILE} or {behavior: FILE, main: ID}");
@@ -26,25 +42,23 @@ void readRun(const YAML::Node& n, const std::string& file, ScenarioData& d, Diag
     diag.error(at(file, n["behavior"]), "run names either a role or a behavior, not both");
   if (!n["role"] && !n["behavior"]) diag.error(at(file, n), "run needs a role or a behavior");
   if (n["role"]) {
-    if (auto r = text(n["role"], file, "role", diag))
-      d.rolePath = resolvePath(file, *r), d.hasRole = true;
+    if (auto r = existingFile(n["role"], file, "role", diag)) d.rolePath = *r, d.hasRole = true;
     d.nameWhere = at(file, n["role"]);
   }
   if (n["behavior"]) {
     const YAML::Node b = n["behavior"];
     if (b.IsSequence()) {
       for (const auto& e : b)
-        if (auto t = text(e, file, "behavior", diag))
-          d.behaviorFiles.push_back(resolvePath(file, *t));
-    } else if (auto t = text(b, file, "behavior", diag)) {
-      d.behaviorFiles.push_back(resolvePath(file, *t));
+        if (auto t = existingFile(e, file, "behavior", diag)) d.behaviorFiles.push_back(*t);
+    } else if (auto t = existingFile(b, file, "behavior", diag)) {
+      d.behaviorFiles.push_back(*t);
     }
   }
   if (n["main"]) {
     if (auto m = text(n["main"], file, "main", diag)) d.main = *m;
   }
   if (n["tactics"]) {
-    if (auto t = text(n["tactics"], file, "tactics", diag)) d.tacticsPath = resolvePath(file, *t);
+    if (auto t = existingFile(n["tactics"], file, "tactics", diag)) d.tacticsPath = *t;
   }
 }
 

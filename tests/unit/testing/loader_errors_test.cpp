@@ -54,10 +54,8 @@ TEST_CASE("a state machine or state that does not exist is an error", "[scenario
       "mocks:\n  - {skill: Penalized}\n  - {skill: Fallen}\n  - {skill: Stand}\n"
       "  - {skill: ScanForBall}\n  - {skill: WalkToPose}\n  - {skill: LookAtBall}\n"
       "  - {skill: Stop}\n  - {skill: CheckAndStandUp}\n";
-  auto e =
-      firstError(head + "  - {at_end: {state: {machine: Goalie, is: goodPoss}}}\n" + mocks);
-  CHECK(e.rfind("test.yaml:4:44: error: state machine 'Goalie' has no state 'goodPoss'", 0) ==
-        0);
+  auto e = firstError(head + "  - {at_end: {state: {machine: Goalie, is: goodPoss}}}\n" + mocks);
+  CHECK(e.rfind("test.yaml:4:44: error: state machine 'Goalie' has no state 'goodPoss'", 0) == 0);
   CHECK(e.find("did you mean 'goodPos'?") != std::string::npos);
   e = firstError(head + "  - {at_end: {state: {machine: Keeper, is: goodPos}}}\n" + mocks);
   CHECK(e.find("no state machine 'Keeper'") != std::string::npos);
@@ -135,4 +133,17 @@ TEST_CASE("a Lua mock expression with an unknown name is an error", "[scenario][
   auto e = firstError(text);
   CHECK(e.find("unknown name 'bal_seen' in mock expression (did you mean 'ball_seen'?)") !=
         std::string::npos);
+}
+
+TEST_CASE("a file the run names that does not exist is an error where it is named",
+          "[scenario][errors]") {
+  auto e = firstError("scenario: t\nrun: {behavior: no_such_dir/tree.xml}\nexpect: []\n");
+  CHECK(e.rfind("test.yaml:2:17: error: behavior file 'no_such_dir/tree.xml' does not exist", 0) ==
+        0);
+  e = firstError(
+      "scenario: t\nrun:\n  behavior: [trees/striker_mini.xml, lib/gone.yaml]\n"
+      "expect: []\n");
+  CHECK(e.rfind("test.yaml:3:38: error: behavior file 'lib/gone.yaml' does not exist", 0) == 0);
+  e = firstError("scenario: t\nrun: {role: roles/nobody.yaml}\nexpect: []\n");
+  CHECK(e.rfind("test.yaml:2:13: error: role file 'roles/nobody.yaml' does not exist", 0) == 0);
 }
