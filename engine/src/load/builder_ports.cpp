@@ -188,6 +188,10 @@ void Builder::compilePending() {
       if (slot == kNoSlot) {
         auto candidates = schema_.keys();
         for (const auto& n : params_.names()) candidates.push_back(n);
+        // A scope's own keys (an option's state_time, its arguments) are in the schema under
+        // the scope's prefix: offered as the script spells them.
+        for (const ScopeFrame& f : scopes_)
+          candidates.insert(candidates.end(), f.locals.begin(), f.locals.end());
         diag_.error(p.where, "unknown name '" + name + "' in '" + p.text + "'",
                     didYouMean(name, candidates));
         ok = false;

@@ -67,5 +67,7 @@ TEST_CASE("Lua conditions report unknown names at the attribute", "[fsm][lua][er
     <InitialState name="a"><Transition><Goto state="a" if="stat_time > 1"/></Transition></InitialState>
   </StateMachine>)")));
   CHECK_THAT(f.diag.str(), Catch::Contains("test.xml:3:56"));
-  CHECK_THAT(f.diag.str(), Catch::Contains("stat_time"));
+  CHECK_THAT(
+      f.diag.str(),
+      Catch::Contains("unknown name 'stat_time' in 'stat_time > 1' (did you mean 'state_time'?)"));
 }
