@@ -40,8 +40,19 @@ std::string tree(int edit) {
   return x.str();
 }
 
+// The bench's files live in memory (tmpfs) where there is one. On this machine kind (a VM whose
+// disk is emulated by the host), saving a file to disk stalled the loop thread's core for tens of
+// microseconds 10-20 cycles later, even with no reloader polling at all: a cost of the VM's
+// disk, not of a reload, and one a robot's editor (another machine, or another process writing
+// to a real disk) does not put on the loop thread.
+fs::path scratchDir() {
+  std::error_code ec;
+  const fs::path shm = "/dev/shm";
+  return (fs::is_directory(shm, ec) ? shm : fs::temp_directory_path()) / "libero-bench-reload";
+}
+
 struct Setup {
-  fs::path dir = fs::temp_directory_path() / "libero-bench-reload";
+  fs::path dir = scratchDir();
   Registry registry;
   std::unique_ptr<TeamRuntime> team;
   std::string file;
@@ -188,118 +199,113 @@ void BM_CycleNormal(benchmark::State& state) {
 }
 BENCHMARK(BM_CycleNormal)->Unit(benchmark::kMicrosecond);
 
-// One iteration is one reload as the match loop sees it: edit the file, then run cycles
-// (poll + five ticks) until the worker's program is live. The loop thread's CPU time of every
-// cycle is measured; counters: the mean normal cycle (the cycles before the swap but the last
-// one and the first), the cycle that swapped, the cycle just before it (the one in which the
-// worker finishes), the cycle just after the last swap (the first of an iteration: it writes the
-// swap's log line), the longest cycle of the reload, the longest cycle while the worker built,
-// and ratios to the normal cycle. Robot ticks (steady clock) are compared with those of 4,000
-// cycles run first with hot reload on and nothing edited.
+// One iteration is one reload as the match loop sees it, then as many cycles with nothing to
+// reload. The reload: edit the file, run cycles (poll + five ticks) until the worker's program
+// is live, and one cycle more (it writes the swap's log line). The idle cycles that follow are
+// the baseline, taken in turn with the reloads so that the machine's drift cancels out; the
+// worker only checks the files in them.
+//
+// Cycles are measured in the loop thread's CPU time: the mean normal cycle (those of the reload
+// but the last one before the swap, the swap's and the one after), the cycle that swapped, the
+// cycles just before and after it, the longest cycle, and ratios to the normal cycle. Robot
+// ticks are measured on the steady clock (30 ns a read, where the thread's CPU clock is a system
+// call): issue #10's figure is the longest tick of a reload against the longest tick of the
+// idle cycles that follow it (medians over the reloads).
 void BM_CycleDuringReload(benchmark::State& state) {
   Setup s;
   Reloader reloader({s.team.get()});
   reloader.interval = 0;
   Editor editor(s);
   std::ostringstream log;
-  double t = 0, normal = 0, swapCycle = 0, beforeSwap = 0, longest = 0, longestOther = 0;
-  double afterSwap = 0, afterSwapPoll = 0, swapPoll = 0;
-  long normalCycles = 0, afterSwaps = 0;
-  // The longest robot tick of each cycle, by kind of cycle (medians: a tick is short enough
-  // for one preemption to be most of a mean).
-  std::vector<double> normalTick, swapTick, beforeSwapTick, afterSwapTick;
-  double lastTick = 0;
-  bool swappedBefore = false;
-  // The baseline: cycles of the same match with hot reload on but nothing edited (the worker
-  // only checks the files): the longest robot tick of each.
-  std::vector<double> idleTick(4000);
-  for (double& tick : idleTick) {
-    reloader.poll(log);
-    tick = s.tickLongest(t += 1.0 / 30);
-  }
-  std::vector<double> reloadLongest;  // per reload: its longest robot tick, swap cycle included
+  double t = 0;
+  // A cycle: its CPU time, its poll's, whether it swapped, and its longest robot tick.
+  struct Cycle {
+    double cpu = 0, poll = 0, tick = 0;
+    bool swapped = false;
+  };
+  auto cycle = [&] {
+    Cycle c;
+    const double c0 = threadCpuSeconds();
+    c.swapped = reloader.poll(log);
+    c.poll = threadCpuSeconds() - c0;
+    c.tick = s.tickLongest(t += 1.0 / 30);
+    c.cpu = threadCpuSeconds() - c0;
+    return c;
+  };
+  double normal = 0, swapCycle = 0, beforeSwap = 0, afterSwap = 0, swapPoll = 0, afterPoll = 0;
+  double longest = 0, longestNormal = 0;
+  long normalCycles = 0, reloadCycles = 0;
+  // Longest robot ticks: per cycle by kind of cycle, and per reload and per idle run (medians:
+  // a tick is short enough for one preemption to be most of a mean).
+  std::vector<double> normalTick, swapTick, beforeSwapTick, afterSwapTick, idleTick;
+  std::vector<double> reloadLongest, idleLongest;
+  std::vector<Cycle> reload;
   for (auto _ : state) {
     editor.ask();
-    double worst = 0, last = 0, longestTick = 0;
-    bool lastNormal = false;
-    for (bool first = true;; first = false) {
-      const double c0 = threadCpuSeconds();
-      const bool swapped = reloader.poll(log);
-      const double polled = threadCpuSeconds() - c0;
-      const double tick = s.tickLongest(t += 1.0 / 30);
-      const double c = threadCpuSeconds() - c0;
-      worst = std::max(worst, c);
-      longestTick = std::max(longestTick, tick);
-      if (swapped) {
-        reloadLongest.push_back(longestTick);
-        swapTick.push_back(tick);
-        beforeSwapTick.push_back(lastTick);
-        if (lastNormal) normalTick.pop_back();
-        swapCycle += c;
-        swapPoll += polled;
-        beforeSwap += last;
-        if (lastNormal) {  // counted as a normal cycle below: taken back out
-          normal -= last;
-          --normalCycles;
-        }
-        swappedBefore = true;
-        break;
+    reload.clear();
+    do reload.push_back(cycle());
+    while (!reload.back().swapped);
+    reload.push_back(cycle());
+    const std::size_t n = reload.size(), swap = n - 2;
+    double longestTick = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Cycle& c = reload[k];
+      longestTick = std::max(longestTick, c.tick);
+      longest = std::max(longest, c.cpu);
+      if (k + 1 < swap) {  // a normal cycle: the worker checks, or builds
+        normal += c.cpu;
+        ++normalCycles;
+        normalTick.push_back(c.tick);
+        longestNormal = std::max(longestNormal, c.cpu);
       }
-      last = c;
-      lastTick = tick;
-      lastNormal = !(first && swappedBefore);
-      if (!lastNormal) {
-        afterSwapTick.push_back(tick);
-        afterSwap += c;
-        afterSwapPoll += polled;
-        ++afterSwaps;
-        continue;
-      }
-      normalTick.push_back(tick);
-      normal += c;
-      ++normalCycles;
-      longestOther = std::max(longestOther, c);
     }
-    longest = std::max(longest, worst);
+    if (swap > 0) {
+      beforeSwap += reload[swap - 1].cpu;
+      beforeSwapTick.push_back(reload[swap - 1].tick);
+    }
+    swapCycle += reload[swap].cpu;
+    swapPoll += reload[swap].poll;
+    swapTick.push_back(reload[swap].tick);
+    afterSwap += reload[n - 1].cpu;
+    afterPoll += reload[n - 1].poll;
+    afterSwapTick.push_back(reload[n - 1].tick);
+    reloadLongest.push_back(longestTick);
+    reloadCycles += static_cast<long>(n);
+    // The baseline: as many cycles with nothing to reload.
+    double idleLongestTick = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double tick = cycle().tick;
+      idleTick.push_back(tick);
+      idleLongestTick = std::max(idleLongestTick, tick);
+    }
+    idleLongest.push_back(idleLongestTick);
   }
-  const double n = static_cast<double>(state.iterations());
+  const double reloads = static_cast<double>(state.iterations());
   const double mean = normal / static_cast<double>(std::max(1L, normalCycles));
   state.counters["normal_us"] = 1e6 * mean;
-  state.counters["swap_cycle_us"] = 1e6 * swapCycle / n;
+  state.counters["swap_cycle_us"] = 1e6 * swapCycle / reloads;
+  state.counters["swap_poll_us"] = 1e6 * swapPoll / reloads;  // of swap_cycle_us: the swap itself
+  state.counters["before_swap_cycle_us"] = 1e6 * beforeSwap / reloads;
+  state.counters["after_swap_cycle_us"] = 1e6 * afterSwap / reloads;
+  state.counters["after_swap_poll_us"] = 1e6 * afterPoll / reloads;  // writes the log line
   state.counters["longest_us"] = 1e6 * longest;
-  state.counters["longest_build_cycle_us"] = 1e6 * longestOther;  // while the worker builds
-  state.counters["swap_poll_us"] = 1e6 * swapPoll / n;  // of swap_cycle_us: the swap itself
-  state.counters["before_swap_cycle_us"] = 1e6 * beforeSwap / n;
-  state.counters["swap_ratio"] = swapCycle / n / mean;
-  state.counters["before_swap_ratio"] = beforeSwap / n / mean;
-  const double after = afterSwap / static_cast<double>(std::max(1L, afterSwaps));
-  state.counters["after_swap_cycle_us"] = 1e6 * after;
-  state.counters["after_swap_ratio"] = after / mean;
-  state.counters["after_swap_poll_us"] =  // of after_swap_cycle_us: the poll that asks
-      1e6 * afterSwapPoll / static_cast<double>(std::max(1L, afterSwaps));
+  state.counters["longest_build_cycle_us"] = 1e6 * longestNormal;  // while the worker builds
+  state.counters["swap_ratio"] = swapCycle / reloads / mean;
+  state.counters["before_swap_ratio"] = beforeSwap / reloads / mean;
+  state.counters["after_swap_ratio"] = afterSwap / reloads / mean;
   state.counters["longest_ratio"] = longest / mean;
-  // Issue #10's figure in DESIGN.md's words, where a tick is one robot's and the swap happens
-  // between ticks: the longest tick of the swap cycle (and of its neighbours) against the
-  // longest tick of a normal cycle.
-  const double tickMedian = median(normalTick);
-  state.counters["tick_us"] = 1e6 * tickMedian;
-  state.counters["swap_tick_ratio"] = median(swapTick) / tickMedian;
-  state.counters["before_swap_tick_ratio"] = median(beforeSwapTick) / tickMedian;
-  state.counters["after_swap_tick_ratio"] = median(afterSwapTick) / tickMedian;
-  // Issue #10's figure literally: the longest tick during a reload (edit to swap) against the
-  // longest tick of as many cycles with nothing to reload, and the median tick while the worker
-  // builds against an idle one.
-  const double perReload = static_cast<double>(normalCycles + afterSwaps) / n + 2;  // and those two
-  const auto window = static_cast<std::size_t>(perReload + 0.5);
-  std::vector<double> idleLongest;  // the longest of each run of `window` idle cycles
-  for (std::size_t i = 0; i + window <= idleTick.size(); i += window)
-    idleLongest.push_back(
-        *std::max_element(idleTick.begin() + static_cast<std::ptrdiff_t>(i),
-                          idleTick.begin() + static_cast<std::ptrdiff_t>(i + window)));
-  state.counters["idle_tick_us"] = 1e6 * median(idleTick);
-  state.counters["build_tick_ratio"] = tickMedian / median(idleTick);
+  state.counters["cycles_per_reload"] = static_cast<double>(reloadCycles) / reloads;
+  // Robot ticks. tick_us: a normal cycle's longest; the swap cycle's and its neighbours' against
+  // it. longest_tick_ratio: issue #10's figure, the longest tick of a reload against the longest
+  // of as many idle cycles; build_tick_ratio: a normal cycle's tick against an idle one's.
+  const double tick = median(normalTick), idle = median(idleTick);
+  state.counters["tick_us"] = 1e6 * tick;
+  state.counters["idle_tick_us"] = 1e6 * idle;
+  state.counters["swap_tick_ratio"] = median(swapTick) / tick;
+  state.counters["before_swap_tick_ratio"] = median(beforeSwapTick) / tick;
+  state.counters["after_swap_tick_ratio"] = median(afterSwapTick) / tick;
+  state.counters["build_tick_ratio"] = tick / idle;
   state.counters["longest_tick_ratio"] = median(reloadLongest) / median(idleLongest);
-  state.counters["cycles_per_reload"] = perReload;
 }
 BENCHMARK(BM_CycleDuringReload)->Unit(benchmark::kMillisecond);
 
