@@ -1,6 +1,7 @@
-// `libero check FILES...`: read and build every file, list every error, exit 1 if any.
+// `libero check FILES...`: read every file and check every definition in it (whether its main
+// tree reaches it or not), list every error, exit 1 if any.
+#include <libero/check.hpp>
 #include <libero/loader.hpp>
-#include <libero/program.hpp>
 
 #include "cli/session.hpp"
 #include "command.hpp"
@@ -10,31 +11,50 @@
 namespace libero::cli {
 namespace {
 
+std::string counted(std::size_t n, const std::string& what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+// One file, with the skills of a fresh session: every error on stderr, the summary on stdout.
+bool checkFile(const std::string& file, const std::string& main) {
+  Session session;
+  Diagnostics diag;
+  const auto docs = readDocuments({file}, diag);
+  CheckSummary summary;
+  // A file that did not read whole is not built: what is missing would be reported as unknown.
+  if (diag.empty())
+    summary = checkDefinitions(session.registry, session.schema, session.params, docs, {file}, main,
+                               diag);
+  if (!diag.empty()) {
+    std::cerr << diag.str();
+    std::cout << file << ": " << counted(diag.size(), "error") << "\n";
+    return false;
+  }
+  std::cout << file << ": ok ("
+            << (summary.main.empty() ? "no main"
+                                     : summary.main + ", " + counted(summary.mainNodes, "node"))
+            << "; " << counted(summary.definitions, "definition") << ")\n";
+  return true;
+}
+
 int check(const std::vector<std::string>& files, const std::string& main) {
   int failed = 0;
-  for (const auto& file : files) {
-    Session session;
-    Diagnostics diag;
-    auto program = session.build({file}, main, diag);
-    if (!program) {
-      std::cerr << diag.str();
-      std::cout << file << ": " << diag.size() << " error" << (diag.size() == 1 ? "" : "s") << "\n";
-      ++failed;
-    } else {
-      std::cout << file << ": ok (" << program->mainId() << ", " << program->nodes().size() << " nodes)\n";
-    }
-  }
+  for (const auto& file : files)
+    if (!checkFile(file, main)) ++failed;
   return failed ? 1 : 0;
 }
 
-const CommandRegistration reg{{"check", "Validate trees, state machines and arbitrators; list every error",
-                               [](CLI::App& sub) {
-                                 auto files = std::make_shared<std::vector<std::string>>();
-                                 auto main = std::make_shared<std::string>();
-                                 sub.add_option("files", *files, "XML or YAML files")->required();
-                                 sub.add_option("--main", *main, "the definition to build (default: the file's main tree)");
-                                 return [files, main] { return check(*files, *main); };
-                               }}};
+const CommandRegistration reg{
+    {"check", "Validate trees, state machines and arbitrators; list every error",
+     [](CLI::App& sub) {
+       auto files = std::make_shared<std::vector<std::string>>();
+       auto main = std::make_shared<std::string>();
+       sub.add_option("files", *files, "XML or YAML files")->required();
+       sub.add_option("--main", *main,
+                      "the definition to build as the main behaviour (default: the file's main "
+                      "tree); the others are checked too");
+       return [files, main] { return check(*files, *main); };
+     }}};
 
 }  // namespace
 }  // namespace libero::cli

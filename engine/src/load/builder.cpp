@@ -186,6 +186,43 @@ void Builder::addDocuments(const std::vector<Document>& docs) {
   }
 }
 
+// The main behaviour: `mainName`, else the first main_tree_to_execute in reading order, else the
+// only definition. Several definitions without a main are an error, unless `library` allows them
+// (`main` is left empty then). False after an error.
+bool Builder::chooseMain(const std::vector<Document>& docs, const std::string& mainName,
+                         bool library, std::string& main) {
+  main = mainName;
+  // Where the main behaviour was named, for the error when it does not exist.
+  SourceLocation where{docs.empty() ? std::string() : docs.front().path, 1, 1};
+  if (main.empty()) {
+    for (const auto& d : docs)
+      if (!d.mainTree.empty()) {
+        main = d.mainTree;
+        where = d.mainTreeWhere;
+        break;
+      }
+  }
+  if (main.empty()) {
+    if (definitions_.size() == 1) {
+      main = definitions_.begin()->first;
+    } else if (library && definitions_.size() > 1) {
+      return true;
+    } else if (!docs.empty()) {
+      diag_.error({docs.front().path, 1, 1},
+                  definitions_.empty()
+                      ? "no behaviour is defined"
+                      : "several definitions and no main_tree_to_execute: say which one runs");
+      return false;
+    }
+  }
+  if (!definition(main)) {
+    diag_.error(where, "main behaviour '" + main + "' is not defined",
+                didYouMean(main, definitionIds()));
+    return false;
+  }
+  return true;
+}
+
 std::vector<std::string> Builder::definitionIds() const {
   std::vector<std::string> ids;
   for (const auto& [id, d] : definitions_) ids.push_back(id);
@@ -233,6 +270,7 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, std::string_view path) 
       return (*findNodeCompiler(def.tag))(def, def.tag, path, *this);
     if (!a) {
       diag_.error(def.where, "<" + def.tag + "> needs an ID attribute naming the node");
+      checkBelowUnknown(def, path);
       return nullptr;
     }
     idText = &a->value;
@@ -246,15 +284,8 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, std::string_view path) 
   if (found.compiler) return (*found.compiler)(def, id, path, *this);
   const NodeKind* kind = found.kind;
   if (!kind) {
-    if (definition(id)) {
-      diag_.error(def.where, "'" + id + "' is a definition, not a node",
-                  "reference it as <SubTree ID=\"" + id + "\"/>");
-    } else {
-      auto candidates = registry_.ids();
-      for (const auto& d : definitionIds()) candidates.push_back(d);
-      for (const auto& d : nodeCompilerIds()) candidates.push_back(d);
-      diag_.error(def.where, "unknown node '" + id + "'", didYouMean(id, candidates));
-    }
+    reportUnknownKind(def, id);
+    checkBelowUnknown(def, path);
     return nullptr;
   }
   const NodeManifest& m = kind->manifest;
@@ -295,6 +326,29 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, std::string_view path) 
   return spec;
 }
 
+void Builder::reportUnknownKind(const NodeDef& def, const std::string& id) {
+  if (definition(id)) {
+    diag_.error(def.where, "'" + id + "' is a definition, not a node",
+                "reference it as <SubTree ID=\"" + id + "\"/>");
+    return;
+  }
+  auto candidates = registry_.ids();
+  for (const auto& d : definitionIds()) candidates.push_back(d);
+  for (const auto& d : nodeCompilerIds()) candidates.push_back(d);
+  diag_.error(def.where, "unknown node '" + id + "'", didYouMean(id, candidates));
+}
+
+// Below an element of unknown kind, everything is checked as anywhere else, so that one typo
+// does not hide the errors under it (issue #2): its children, and its own pre/post-condition
+// scripts, which do not depend on its kind. Its child count and ports depend on the kind and
+// are not guessed at. The specs made here belong to a build that fails.
+void Builder::checkBelowUnknown(const NodeDef& def, std::string_view path) {
+  auto* placeholder = makeSpec<KindSpec>(def, def.tag, path);  // no kind: never instantiated
+  hooks(def, *placeholder);
+  const ChildPaths paths(path, def.children);
+  for (std::size_t i = 0; i < def.children.size(); ++i) compileNode(def.children[i], paths[i]);
+}
+
 const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& callSite,
                                           std::string_view path) {
   const NodeDef* def = definition(id);
@@ -329,6 +383,7 @@ const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& 
   }
   if (&callSite != def) applyModel(id, callSite, remaps, autoremap);
   const DefinitionCompiler* compiler = findDefinitionCompiler(def->tag);
+  reached_.insert(def);
   stack_.push_back(id);
   // The main behaviour uses the role's blackboard scope itself; a reference gets its own.
   const bool isMain = &callSite == def;

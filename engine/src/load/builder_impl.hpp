@@ -1,12 +1,15 @@
 #pragma once
 #include "load/build_context.hpp"
 
+#include <libero/check.hpp>
+
 #include <map>
 #include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace libero {
@@ -41,6 +44,10 @@ class Builder final : public BuildContext {
   void addDocuments(const std::vector<Document>& docs);
   // Compiles `main` (or the only/main definition); returns the finished program, or null.
   std::shared_ptr<const Program> build(const std::vector<Document>& docs, const std::string& main);
+  // `libero check`: the main as build() compiles it, then every definition of the documents
+  // read from `files` that it does not reach (builder_check.cpp).
+  CheckSummary check(const std::vector<Document>& docs, const std::vector<std::string>& files,
+                     const std::string& main);
 
   Diagnostics& diag() override { return diag_; }
   const Registry& registry() const override { return registry_; }
@@ -106,7 +113,14 @@ class Builder final : public BuildContext {
                         const SourceLocation& where);
   void applyModel(const std::string& id, const NodeDef& callSite,
                   std::map<std::string, Remap>& remaps, bool autoremap);
+  // Error paths, cold: marked so that compileNode, which calls them, stays as it was inlined.
+  [[gnu::cold]] void reportUnknownKind(const NodeDef& def, const std::string& id);
+  [[gnu::cold]] void checkBelowUnknown(const NodeDef& def, std::string_view path);
+  bool chooseMain(const std::vector<Document>& docs, const std::string& mainName, bool library,
+                  std::string& main);
+  void compileAlone(const std::string& id, const NodeDef& def);
   void compilePending();
+  void finish();
   ScriptCompiler& scripts();
   std::vector<std::string> definitionIds() const;
 
@@ -121,11 +135,19 @@ class Builder final : public BuildContext {
   const std::pair<const std::string, KindLookup>* lastKind_ = nullptr;  // lookUp's last answer
   std::vector<ScopeFrame> scopes_;
   std::vector<std::string> stack_;  // definitions being compiled, for cycle detection
+  // Every definition compileReference compiled, from anywhere: what a check need not compile on
+  // its own.
+  std::unordered_set<const NodeDef*> reached_;
+  std::unordered_set<std::string> reportedClashes_;      // see declareChecked
   std::vector<std::optional<SourceLocation>> firstUse_;  // by SlotId: where the build first used it
   std::vector<PendingExpression> pending_;
   std::vector<bool> referenced_;  // by SlotId: see isReferenced
   std::vector<std::function<void()>> whenBuilt_;
   void markReferenced(SlotId slot);
 };
+
+// Appends `from` to `to`, each problem once: a definition called from several places is
+// compiled at each, and reports its own mistakes (same place, same words) at each.
+void appendOnce(Diagnostics& to, const Diagnostics& from);
 
 }  // namespace libero

@@ -6,6 +6,7 @@
 #include <new>
 #include <set>
 #include <type_traits>
+#include <unordered_set>
 
 namespace libero {
 
@@ -214,42 +215,20 @@ void Builder::compilePending() {
   pending_.clear();
 }
 
-std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
-                                              const std::string& mainName) {
-  addDocuments(docs);
-  std::string main = mainName;
-  // Where the main behaviour was named, for the error when it does not exist.
-  SourceLocation mainWhere{docs.empty() ? std::string() : docs.front().path, 1, 1};
-  if (main.empty()) {
-    for (const auto& d : docs)
-      if (!d.mainTree.empty()) {
-        main = d.mainTree;
-        mainWhere = d.mainTreeWhere;
-        break;
-      }
-  }
-  if (main.empty()) {
-    if (definitions_.size() == 1) {
-      main = definitions_.begin()->first;
-    } else if (!docs.empty()) {
-      diag_.error({docs.front().path, 1, 1},
-                  definitions_.empty()
-                      ? "no behaviour is defined"
-                      : "several definitions and no main_tree_to_execute: say which one runs");
-      return nullptr;
-    }
-  }
-  const NodeDef* def = definition(main);
-  if (!def) {
-    diag_.error(mainWhere, "main behaviour '" + main + "' is not defined",
-                didYouMean(main, definitionIds()));
-    return nullptr;
-  }
-  data_->mainId = main;
-  data_->root = compileReference(main, *def, main);
+void Builder::finish() {
   compilePending();
   for (auto& f : whenBuilt_) f();
   whenBuilt_.clear();
+}
+
+std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
+                                              const std::string& mainName) {
+  addDocuments(docs);
+  std::string main;
+  if (!chooseMain(docs, mainName, false, main)) return nullptr;
+  data_->mainId = main;
+  data_->root = compileReference(main, *definition(main), main);
+  finish();
   if (!diag_.empty() || !data_->root) return nullptr;
   // Node table in pre-order of the main behaviour. Both tables are kept at their size: grown by
   // doubling, their spare room was 16 bytes per node of a 10,000-node program.
@@ -274,8 +253,14 @@ std::shared_ptr<const Program> buildProgram(const Registry& registry, Blackboard
   Diagnostics local;
   Builder builder(registry, schema, params, local);
   auto program = builder.build(documents, main);
-  diag.append(local);
+  appendOnce(diag, local);
   return program;
+}
+
+void appendOnce(Diagnostics& to, const Diagnostics& from) {
+  std::unordered_set<std::string> seen;
+  for (const Diagnostic& d : from.items())
+    if (seen.insert(d.str()).second) to.error(d.where, d.message, d.hint);
 }
 
 }  // namespace libero

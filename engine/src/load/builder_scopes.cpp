@@ -29,11 +29,18 @@ SlotId Builder::declareChecked(std::string_view qualified, ValueType type, Scope
   if (id == kNoSlot) {
     SlotId existing = schema_.find(qualified);
     const bool known = existing < firstUse_.size() && firstUse_[existing];
-    diag_.error(where,
-                "blackboard entry '" + std::string(qualified) + "' is used here as " +
-                    std::string(toString(type)) + " but it is a " +
-                    std::string(toString(schema_.info(existing).type)) + " entry",
-                known ? "first declared at " + firstUse_[existing]->str() : std::string());
+    const std::string first = known ? firstUse_[existing]->str() : std::string();
+    const ValueType declared = schema_.info(existing).type;
+    // A definition called from several places clashes in the entry of each call: one mistake in
+    // the file (the same use, first declaration and types), reported once.
+    const std::string clash = where.str() + " " + first + " " + std::string(toString(type)) + " " +
+                              std::string(toString(declared));
+    if (reportedClashes_.insert(clash).second)
+      diag_.error(where,
+                  "blackboard entry '" + std::string(qualified) + "' is used here as " +
+                      std::string(toString(type)) + " but it is a " +
+                      std::string(toString(declared)) + " entry",
+                  known ? "first declared at " + first : std::string());
     return kNoSlot;
   }
   // Indexed by slot: a map node per bound key was a large part of the build.

@@ -26,6 +26,48 @@ TEST_CASE("an unknown node is reported with a suggestion", "[load][builder]") {
       "test.xml:3:3: error: unknown node 'Sequnce' (did you mean 'Sequence'?)\n");
 }
 
+TEST_CASE("the children of an unknown node are still checked, and only they", "[load][builder]") {
+  // Issue #2: every error at once. An unknown kind has no child count or ports to check, but
+  // what is below it, and its own pre/post-condition scripts, are checked as anywhere else.
+  Fixture f;
+  CHECK(buildErrors(f,
+                    "<root><BehaviorTree ID=\"M\">\n"
+                    "  <Sequnce _skipIf=\"ball_knwn\">\n"
+                    "    <Move sped=\"1\"/>\n"
+                    "    <Falback><Actt/></Falback>\n"
+                    "    <Control><Move speed=\"x\"/></Control>\n"
+                    "  </Sequnce>\n"
+                    "</BehaviorTree></root>") ==
+        "test.xml:2:3: error: unknown node 'Sequnce' (did you mean 'Sequence'?)\n"
+        "test.xml:3:11: error: 'Move' has no port named 'sped' (did you mean 'speed'?)\n"
+        "test.xml:3:5: error: 'Move' is missing the required port 'speed' (double) (m/s)\n"
+        "test.xml:4:5: error: unknown node 'Falback' (did you mean 'Fallback'?)\n"
+        "test.xml:4:14: error: unknown node 'Actt' (did you mean 'Act'?)\n"
+        "test.xml:5:5: error: <Control> needs an ID attribute naming the node\n"
+        "test.xml:5:20: error: 'x' is not a valid double for port 'speed' of 'Move'\n"
+        "test.xml:2:12: error: unknown name 'ball_knwn' in 'ball_knwn' (did you mean "
+        "'ball_known'?)\n");
+}
+
+TEST_CASE("a definition called from several places reports each of its problems once",
+          "[load][builder]") {
+  // S is compiled for each call, and k is an entry of each call's scope: the clash is still one
+  // mistake, at one place.
+  Fixture f;
+  CHECK(buildErrors(f,
+                    "<root main_tree_to_execute=\"T\">\n"
+                    "<BehaviorTree ID=\"T\"><Sequence><SubTree ID=\"S\"/><SubTree ID=\"S\"/>"
+                    "</Sequence></BehaviorTree>\n"
+                    "<BehaviorTree ID=\"S\"><Sequence>\n"
+                    "  <Move speed=\"1\" taget=\"1;2\"/>\n"
+                    "  <Move speed=\"1\" target=\"{k}\"/><Copy in=\"{k}\"/>\n"
+                    "</Sequence></BehaviorTree>\n"
+                    "</root>") ==
+        "test.xml:4:19: error: 'Move' has no port named 'taget' (did you mean 'target'?)\n"
+        "test.xml:5:39: error: blackboard entry 'T/Sequence/S#1/k' is used here as double but it "
+        "is a vec2 entry (first declared at test.xml:5:19)\n");
+}
+
 TEST_CASE("an unknown port is reported at the attribute with a suggestion", "[load][builder]") {
   Fixture f;
   CHECK(buildErrors(f,
