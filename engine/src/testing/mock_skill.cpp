@@ -179,7 +179,7 @@ Registry makeMockRegistry(const Registry& base, const std::vector<std::shared_pt
     NodeKind k;
     k.manifest.id = name;
     k.manifest.category = m->category;
-    k.manifest.plugin = "scenario mock";
+    k.manifest.plugin = kScenarioMockPlugin;
     k.manifest.description = "mock of a skill no plugin provides";
     for (const auto& a : attributes)
       k.manifest.ports.push_back(inputPort(a, ValueType::Any, {}, std::string()));

@@ -10,6 +10,9 @@
 
 namespace libero::testing {
 
+// The plugin named in the manifest of a skill kind made up for a mock (no plugin provides it).
+inline constexpr const char* kScenarioMockPlugin = "scenario mock";
+
 // A copy of `base` with the mocks installed:
 //  - by skill name: the kind's factory is replaced (its manifest kept, so ports are checked as
 //    for the real skill); a name no kind has gets a manifest whose ports are the attributes the

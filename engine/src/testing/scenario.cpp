@@ -65,9 +65,11 @@ Scenario::~Scenario() = default;
 
 std::unique_ptr<Scenario> Scenario::parse(const std::string& text, const std::string& path,
                                           Diagnostics& diag, const ScenarioOptions& options) {
+  const std::size_t before = diag.size();
   auto d = std::make_unique<ScenarioData>();
   if (!readScenario(text, path, *d, diag)) return nullptr;
   if (!buildScenario(*d, options.registry, diag)) return nullptr;
+  if (diag.size() != before) return nullptr;  // the reader's unknown keys
   return std::unique_ptr<Scenario>(new Scenario(std::move(d)));
 }
 

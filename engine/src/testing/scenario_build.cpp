@@ -27,6 +27,7 @@ ValueType guessType(const std::string& text) {
 // Lua mocks: `result = (<expression>)` compiled as a script whose names are the mock's own
 // (state_time, ticks, calls) and the robot's blackboard entries and parameters.
 void compileMockScript(ScenarioData& d, MockSpec& m, std::size_t index, Diagnostics& diag) {
+  const std::size_t before = diag.size();  // diag may hold errors of other parts already
   const std::string prefix = "__mock" + std::to_string(index) + ".";
   m.resultSlot = d.schema.declare(prefix + "result", ValueType::String, Scope::Robot);
   m.stateTimeSlot = d.schema.declare(prefix + "state_time", ValueType::Double, Scope::Robot);
@@ -80,7 +81,7 @@ void compileMockScript(ScenarioData& d, MockSpec& m, std::size_t index, Diagnost
   for (const auto& n : names->writes)
     if (std::find(names->reads.begin(), names->reads.end(), n) == names->reads.end())
       resolve(n, true);
-  if (!diag.empty()) return;
+  if (diag.size() != before) return;
   m.script = d.scripts->compile(text, ExpressionUse::Script, Dialect::Lua, where, resolved, diag);
 }
 
@@ -125,6 +126,46 @@ bool configureComposer(const ScenarioData& d, ParameterComposer& composer, Diagn
                  didYouMean(name, d.tactics->flagNames()));
   }
   return diag.size() == before;
+}
+
+bool isSkill(const NodeKind* k) {
+  return k && (k->manifest.category == NodeCategory::Action ||
+               k->manifest.category == NodeCategory::Condition);
+}
+
+// What a name mock could have meant: the registered skills and the skills the behaviour uses
+// (those no plugin provides are known only from the mocks that replace them). The registry's
+// kinds made up for the scenario's own mocks are left out, or a typo would suggest itself.
+std::vector<std::string> mockableSkills(const ScenarioData& d) {
+  std::vector<std::string> out;
+  for (const auto& [id, kind] : d.registry.kinds())
+    if (isSkill(&kind) && kind.manifest.plugin != kScenarioMockPlugin) out.push_back(id);
+  for (const NodeInfo* n : d.program->nodes()) {
+    const std::string id(n->id);
+    if (isSkill(d.registry.find(id)) && std::find(out.begin(), out.end(), id) == out.end())
+      out.push_back(id);
+  }
+  return out;
+}
+
+// Every mock must replace a node of what runs: one that replaces nothing is a typo or a
+// leftover, and a scenario relying on it would test the real skill unnoticed.
+void checkMocksReplaceNodes(const ScenarioData& d, Diagnostics& diag) {
+  std::vector<std::string> skills;  // computed once, for the first mock that replaces nothing
+  for (const auto& m : d.mocks) {
+    // A name mock counts nodes of its kind even where a path mock took them over.
+    if (!m->skill.empty())
+      for (const NodeInfo* n : d.program->nodes()) m->instances += n->id == m->skill;
+    if (m->instances == 0 && m->pattern.empty()) {
+      if (skills.empty()) skills = mockableSkills(d);
+      diag.error(m->where, "no node '" + m->skill + "' in what runs: the mock replaces nothing",
+                 didYouMean(m->skill, skills));
+    } else if (m->instances == 0) {
+      diag.error(m->where, "no skill's node path matches '" + m->pattern + "'",
+                 "node paths look like '" + std::string(d.program->nodes().back()->path) + "'");
+    }
+    m->instances = 0;
+  }
 }
 
 }  // namespace
@@ -196,20 +237,7 @@ bool buildScenario(ScenarioData& d, const Registry* base, Diagnostics& diag) {
   // A throwaway instance: which nodes the mocks replaced, and the specs of the state machines
   // and arbitrators the expectations name.
   auto instance = d.program->instantiate();
-  for (const auto& m : d.mocks) {
-    // A name mock counts nodes of its kind even where a path mock took them over.
-    if (!m->skill.empty())
-      for (const NodeInfo* n : d.program->nodes()) m->instances += n->id == m->skill;
-    if (m->instances == 0)
-      diag.error(
-          m->where,
-          m->pattern.empty() ? "no node '" + m->skill + "' in what runs: the mock replaces nothing"
-                             : "no skill's node path matches '" + m->pattern + "'",
-          m->pattern.empty()
-              ? std::string()
-              : "node paths look like '" + std::string(d.program->nodes().back()->path) + "'");
-    m->instances = 0;
-  }
+  checkMocksReplaceNodes(d, diag);
   for (auto& x : d.expectations) x.probe->resolve(d, *instance, diag);
   if (!d.physics.empty()) {
     auto names = physicsNames();

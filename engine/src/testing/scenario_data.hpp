@@ -79,6 +79,10 @@ struct Expectation {
   SourceLocation where;
   std::unique_ptr<Probe> probe;
   std::string describe() const;  // "eventually within 3 s: kick toward the opponent goal ±10°"
+  // The failure's expected line, in the words of the form: the condition where it had to hold
+  // at the failing tick (at, at_end, always), "never COND" (the failing tick is where it held),
+  // "COND at some tick from 1 s to 3 s" (eventually fails at the end of its window).
+  std::string expectedText() const;
 };
 
 struct ScenarioData {
@@ -113,7 +117,9 @@ struct ScenarioData {
   Coverage coverageItems;  // every node, state and option of the program
 };
 
-// scenario_reader.cpp: YAML -> ScenarioData (syntax, keys, values). Returns false on error.
+// scenario_reader.cpp: YAML -> ScenarioData (syntax, keys, values). Returns false when an error
+// leaves the data unfit to build; unknown top-level keys are reported but do not, so the caller
+// builds and then fails the load on any diagnostic.
 bool readScenario(const std::string& text, const std::string& path, ScenarioData& out,
                   Diagnostics& diag);
 // scenario_build.cpp: builds the program with the mocks and resolves every name.

@@ -82,7 +82,10 @@ bool readScenario(const std::string& source, const std::string& path, ScenarioDa
   static const std::vector<std::string> keys{"scenario", "run",   "params",  "flags",  "seed",
                                              "rate",     "world", "physics", "script", "mocks",
                                              "duration", "ticks", "expect"};
+  // An unknown key leaves every section as written: what is read can still be built, so the
+  // names it uses are checked too and a typo in a key hides none of the scenario's errors.
   checkKeys(root, keys, path, "a scenario", diag);
+  const std::size_t unknownKeys = diag.size() - before;
   if (!root["scenario"])
     diag.error({path, 1, 1}, "missing 'scenario: NAME'");
   else if (auto n = text(root["scenario"], path, "scenario", diag))
@@ -160,7 +163,7 @@ bool readScenario(const std::string& source, const std::string& path, ScenarioDa
   if (!d.physics.empty() && !d.script.empty())
     diag.error(at(path, root["script"]),
                "a scenario has either scripted changes or physics, not both");
-  return diag.size() == before;
+  return diag.size() == before + unknownKeys;
 }
 
 }  // namespace libero::testing

@@ -52,6 +52,20 @@ std::string Expectation::describe() const {
   return p;
 }
 
+std::string Expectation::expectedText() const {
+  const std::string p = probe->expected();
+  switch (when) {
+    case When::Never: return "never " + p;
+    case When::Eventually:
+      return p + " at some tick from " + fmt(from) + " s to " +
+             (until >= 0 ? fmt(until) + " s" : std::string("the end"));
+    case When::At:
+    case When::AtEnd:
+    case When::Always: break;
+  }
+  return p;
+}
+
 ScenarioResult runScenario(ScenarioData& d) {
   const auto wallStart = std::chrono::steady_clock::now();
   ScenarioResult result;
@@ -107,7 +121,7 @@ ScenarioResult runScenario(ScenarioData& d) {
     f.expectation = x.describe();
     f.tick = o.tick;
     f.time = o.time;
-    f.expected = x.probe->expected();
+    f.expected = x.expectedText();
     f.actual = x.probe->actual(o);
     std::string path = describeActive(*agent.root());
     f.activePath = path.empty() ? "-" : path;
@@ -206,7 +220,7 @@ ScenarioResult runScenario(ScenarioData& d) {
     f.expectation = tr.x->describe();
     f.tick = ticks - 1;
     f.time = (ticks - 1) * dt;
-    f.expected = tr.x->probe->expected();
+    f.expected = tr.x->expectedText();
     f.actual =
         "the run ended first (" + std::to_string(ticks) + " ticks, " + fmt(ticks * dt) + " s)";
     f.activePath = "-";

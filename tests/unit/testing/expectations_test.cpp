@@ -54,6 +54,39 @@ TEST_CASE("never fails at the first tick its condition holds", "[scenario][expec
   CHECK(f.actual.rfind("kick toward", 0) == 0);
 }
 
+// The expected line once printed only the condition, so a failed never read as if the condition
+// had been wanted ("expected: active: */Search").
+TEST_CASE("the expected line says what the expectation's form wanted", "[scenario][expect]") {
+  auto r =
+      support::run(striker(kAligned, "  - {never: {within: 1, active: \"*/PrecisionAttack\"}}\n"));
+  auto f = onlyFailure(r);
+  CHECK(f.tick == 0);  // the tick where it held
+  CHECK(f.expected == "never active: */PrecisionAttack");
+  CHECK(r.str().find("\n    failed at tick 0 (t = 0.000 s)\n"
+                     "    expected: never active: */PrecisionAttack\n"
+                     "    actual:   active path: StrikerMini/Play/PrecisionAttack/Shoot\n") !=
+        std::string::npos);
+  CHECK(onlyFailure(support::run(striker(kAligned, "  - {never: {not_active: \"*/Chase\"}}\n")))
+            .expected == "never not active: */Chase");
+  // eventually fails at the end of its window: the line names the window, not that tick.
+  CHECK(onlyFailure(support::run(striker(kFar, "  - {eventually: {within: 0.5, motion: kick}}\n")))
+            .expected == "motion kick at some tick from 0 s to 0.5 s");
+  CHECK(onlyFailure(support::run(striker(
+                        kFar, "  - {eventually: {after: 0.2, within: 0.5, motion: kick}}\n")))
+            .expected == "motion kick at some tick from 0.2 s to 0.5 s");
+  CHECK(onlyFailure(support::run(striker(kFar, "  - {eventually: {after: 0.2, motion: kick}}\n")))
+            .expected == "motion kick at some tick from 0.2 s to the end");
+  CHECK(onlyFailure(support::run(striker(kFar, "  - {eventually: {after: 5, motion: kick}}\n")))
+            .expected == "motion kick at some tick from 5 s to the end");
+  // always, at and at_end fail at a tick where the condition had to hold: it is the line.
+  CHECK(onlyFailure(support::run(striker(kFar, "  - {always: {not_active: \"*/ApproachBall\"}}\n")))
+            .expected == "not active: */ApproachBall");
+  CHECK(onlyFailure(support::run(striker(kFar, "  - {at: 0.2, motion: stand}\n"))).expected ==
+        "motion stand");
+  CHECK(onlyFailure(support::run(striker(kFar, "  - {at_end: {motion: kick}}\n"))).expected ==
+        "motion kick");
+}
+
 TEST_CASE("kick: direction toward the goal within the tolerance", "[scenario][expect]") {
   // From (2.8, 0) the goal centre (4.5, 0) is straight ahead.
   CHECK(support::run(striker(kAligned, "  - {at: 0, kick: {direction: goal, tolerance_deg: 1}}\n"))

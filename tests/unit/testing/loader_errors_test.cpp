@@ -17,6 +17,20 @@ std::string firstError(const std::string& text) {
   auto slash = e.rfind('/', e.find(':'));
   return slash == std::string::npos ? e : e.substr(slash + 1);
 }
+
+// Every diagnostic, in the order reported, as firstError() prints it.
+std::vector<std::string> allErrors(const std::string& text) {
+  Diagnostics diag;
+  auto s = support::parse(text, diag);
+  REQUIRE_FALSE(s);
+  std::vector<std::string> out;
+  for (const auto& d : diag.items()) {
+    std::string e = d.str();
+    auto slash = e.rfind('/', e.find(':'));
+    out.push_back(slash == std::string::npos ? e : e.substr(slash + 1));
+  }
+  return out;
+}
 }  // namespace
 
 TEST_CASE("malformed YAML is reported at its 1-based line and column", "[scenario][errors]") {
@@ -29,6 +43,23 @@ TEST_CASE("an unknown top-level key is an error with did-you-mean", "[scenario][
   auto e = firstError(support::striker("{ball: [1, 0]}", "  - {status: running}\n", "expct: []\n"));
   CHECK(e.rfind("test.yaml:4:1: error: unknown key 'expct' in a scenario", 0) == 0);
   CHECK(e.find("did you mean 'expect'?") != std::string::npos);
+}
+
+// The unknown key once stopped the load before the names were resolved, so a typo in a key hid
+// every misspelt name of the scenario.
+TEST_CASE("an unknown top-level key does not hide the scenario's other errors",
+          "[scenario][errors]") {
+  auto text = support::striker(
+      "{ball: [1, 0]}", "  - {at: 0.5, active: \"*/PrecisionAtack\"}\n  - {mock: Kik, called: 1}\n",
+      "duraton: 2\n");
+  text.replace(text.find("mocks:\n") + 7, 0, "  - {skill: Dribble, result: [SUCCESS]}\n");
+  CHECK(allErrors(text) ==
+        std::vector<std::string>{
+            "test.yaml:4:1: error: unknown key 'duraton' in a scenario (did you mean 'duration'?)",
+            "test.yaml:8:13: error: no node 'Dribble' in what runs: the mock replaces nothing",
+            "test.yaml:15:23: error: no node of StrikerMini matches '*/PrecisionAtack' (did you "
+            "mean 'PrecisionAttack'?)",
+            "test.yaml:16:12: error: no mock 'Kik' in this scenario (did you mean 'Kick'?)"});
 }
 
 TEST_CASE("an unknown key inside an expectation names the expectation keys", "[scenario][errors]") {
@@ -86,6 +117,26 @@ TEST_CASE("a name mock for a skill the behaviour does not use is an error", "[sc
   text.replace(text.find("mocks:\n") + 7, 0, "  - {skill: Dribble, result: [SUCCESS]}\n");
   auto e = firstError(text);
   CHECK(e.rfind("test.yaml:7:13: error: no node 'Dribble' in what runs", 0) == 0);
+}
+
+TEST_CASE("a name mock for a misspelt skill suggests the skills that can be mocked",
+          "[scenario][errors]") {
+  auto withMock = [](const std::string& mock) {
+    auto text = support::striker("{ball: [1, 0]}", "  - {status: running}\n");
+    text.replace(text.find("mocks:\n") + 7, 0, "  - {skill: " + mock + "}\n");
+    return text;
+  };
+  // A node of what runs ...
+  CHECK(firstError(withMock("ApproachBal")) ==
+        "test.yaml:7:13: error: no node 'ApproachBal' in what runs: the mock replaces nothing "
+        "(did you mean 'ApproachBall'?)");
+  // ... or a registered skill (here a built-in leaf) ...
+  CHECK(firstError(withMock("AlwaysSucess")) ==
+        "test.yaml:7:13: error: no node 'AlwaysSucess' in what runs: the mock replaces nothing "
+        "(did you mean 'AlwaysSuccess'?)");
+  // ... but not a control node, which is no skill.
+  CHECK(firstError(withMock("ReactiveFalback")) ==
+        "test.yaml:7:13: error: no node 'ReactiveFalback' in what runs: the mock replaces nothing");
 }
 
 TEST_CASE("a skill the behaviour uses without a plugin or mock is the builder's unknown node",
