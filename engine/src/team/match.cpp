@@ -106,11 +106,22 @@ void TeamRuntime::applyPendingRoles() {
 std::size_t TeamRuntime::replaceProgram(const std::string& role, std::shared_ptr<const Program>& program,
                                         const std::vector<std::string>& restartKinds,
                                         std::vector<PreparedInstance>* prepared) {
-  std::size_t kept = 0, next = 0;
+  // A robot takes the prepared edit of its own instance: the one made from the program and
+  // lineage it runs. The robots playing the role may not be the ones of the snapshot the worker
+  // prepared from (a role swap in between), so they are not paired by order: a robot that got
+  // another's edit rebuilt its whole instance on the loop thread (tens of microseconds).
+  std::size_t kept = 0;
   for (auto& r : robots_) {
     if (r.role != role) continue;
-    PreparedInstance* p = prepared && next < prepared->size() ? &(*prepared)[next++] : nullptr;
+    PreparedInstance* p = nullptr;
+    if (prepared)
+      for (PreparedInstance& c : *prepared)
+        if (c.from && c.from == r.agent->program().get() && c.fromLineage == r.agent->lineage()) {
+          p = &c;
+          break;
+        }
     kept += r.agent->reloadProgram(program, restartKinds, p);
+    if (p) p->from = nullptr;  // taken: its fresh nodes are this robot's now
   }
   std::swap(programs_[role], program);
   return kept;

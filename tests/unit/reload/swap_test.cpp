@@ -228,3 +228,51 @@ TEST_CASE("reload: a team's parameter table takes a build's new declarations", "
   CHECK(team.find("range") == added);
   CHECK(team.spec(added).name == "range");
 }
+
+TEST_CASE(
+    "reloader: each robot takes the edit prepared for its own instance, whoever else changed "
+    "role between the worker's snapshot and the swap",
+    "[reload]") {
+  // Three robots play `big`, each with an instance of its own lineage (each swapped out and
+  // back once); a fourth plays `rest`.
+  Team t(3);
+  const std::string rest = t.files.write("rest.xml", tree(R"(<Act name="R"/>)"));
+  TeamDef def = t.team->def();
+  def.roles["rest"] = def.roles["big"];
+  def.roles["rest"].name = "rest";
+  def.roles["rest"].behavior = rest;
+  def.robots.push_back({4, "rest", {}});
+  t.team = std::make_unique<TeamRuntime>(0, def, t.f.registry);
+  Diagnostics diag;
+  REQUIRE(t.team->build(diag));
+  for (int n = 1; n <= 3; ++n) {
+    REQUIRE(t.team->requestRole(n, "rest"));
+    t.team->applyPendingRoles();
+    REQUIRE(t.team->requestRole(n, "big"));
+    t.team->applyPendingRoles();
+  }
+  Reloader reloader({t.team.get()});
+  reloader.interval = 0;
+  std::ostringstream log;
+  t.tick(0.0);
+  std::vector<std::vector<const Behavior*>> before;
+  for (auto& r : t.team->robots()) before.push_back(t.objects(r));
+  t.files.write("big.xml", tree(R"(<Act name="E" value="2"/>)"));
+  for (int waited = 0; !reloader.pending() && waited < 10000; ++waited) {
+    reloader.poll(log);  // hands the worker its job: the snapshot of robots 1-3 in `big`
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  REQUIRE(reloader.pending());
+  // Robot 1 leaves the role before the swap: robots 2 and 3 are now the first two of `big`.
+  REQUIRE(t.team->requestRole(1, "rest"));
+  t.team->applyPendingRoles();
+  REQUIRE(reloader.poll(log));
+  for (std::size_t k : {1u, 2u}) {  // robots 2 and 3: edited in place, every other node kept
+    std::vector<const Behavior*> now = t.objects(t.team->robots()[k]);
+    REQUIRE(now.size() == before[k].size());
+    now.pop_back();  // E, the edited node
+    before[k].pop_back();
+    CHECK(now == before[k]);
+  }
+  CHECK(reloader.stats().lastKeptNodes == 2 * (before[1].size()));
+}
