@@ -94,6 +94,8 @@ void OptionCompiler::compileArguments() {
     a.name = decl->attributeOr("name");
     auto type = declaredType(*decl);
     if (a.name.empty()) diag.error(decl->where, "<Argument> needs a name");
+    // The call may give it whether or not the option reads it.
+    if (!a.name.empty()) ctx_.declareArgument(a.name);
     if (a.name.empty() || !type) {
       spec_->arguments.push_back(a);
       continue;

@@ -78,6 +78,10 @@ class BuildContext {
   virtual void pushScope(const std::string& prefix, std::map<std::string, Remap> remaps,
                          bool autoremap) = 0;
   virtual void popScope() = 0;
+  // Names an argument that the definition being compiled takes from its call site (a state
+  // machine's <Argument>): the call may give it even where nothing looks it up, and a misspelt
+  // call-site attribute is offered it as a suggestion.
+  virtual void declareArgument(const std::string& name) = 0;
 
   // Binds every port of `manifest` from the element's attributes (literals, {key}, defaults)
   // and reports unknown attributes, missing required ports, bad literals and type clashes. The

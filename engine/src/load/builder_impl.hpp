@@ -64,6 +64,7 @@ class Builder final : public BuildContext {
   void pushScope(const std::string& prefix, std::map<std::string, Remap> remaps,
                  bool autoremap) override;
   void popScope() override;
+  void declareArgument(const std::string& name) override;
   std::span<PortBinding> bindPorts(const NodeManifest& manifest, const NodeDef& def,
                                    const std::vector<std::string>& extraAttributes) override;
   void expression(const std::string& text, const SourceLocation& where, ExpressionUse use,
@@ -81,6 +82,7 @@ class Builder final : public BuildContext {
   void adopt(NodeSpec* spec) override;
 
  private:
+  static constexpr std::size_t kNoCall = ~std::size_t{0};
   struct ScopeFrame {
     std::string prefix;
     std::map<std::string, Remap> remaps;
@@ -88,6 +90,20 @@ class Builder final : public BuildContext {
     // Keys declared with localKey: they shadow remaps and autoremap (an option's state_time
     // must not resolve to the caller's under _autoremap).
     std::set<std::string> locals;
+    // The CallUse of the <SubTree> call that made this scope (index into calls_), kNoCall for
+    // a call without remaps and for scopes that no call made. An index, not a pointer: script
+    // compilation resolves names in copies of the frames (PendingExpression::scopes).
+    std::size_t call = kNoCall;
+  };
+  // What one <SubTree> call's remaps are checked against once the program is compiled (scripts
+  // too): the names looked up in its scope, and those the definition declares. A remap that is
+  // neither is a mistake of the caller (docs/trees.md, SubTree remapping).
+  struct CallUse {
+    std::string id;
+    std::vector<std::pair<std::string, SourceLocation>> given;  // the call's remap attributes
+    std::set<std::string> used;      // looked up in the call's scope, except world keys
+    std::set<std::string> declared;  // TreeNodesModel ports, state machine arguments
+    bool errorsInside = false;       // the definition had errors, which may hide a use
   };
   // A script waiting for the whole program, so that it may read keys declared after it.
   struct PendingExpression {
@@ -107,6 +123,12 @@ class Builder final : public BuildContext {
 
   SlotId resolve(std::size_t level, std::string_view key, ValueType type,
                  const SourceLocation& where, bool create);
+  void noteUse(const ScopeFrame& frame, const std::string& name);
+  void passOn(std::string_view key);
+  static bool readRemaps(const NodeDef& callSite, std::map<std::string, Remap>& remaps);
+  std::size_t beginCall(const std::string& id, const NodeDef& callSite,
+                        const std::map<std::string, Remap>& remaps);
+  [[gnu::cold]] void reportUnusedRemaps();
   SlotId literalSlot(const std::string& local, const Remap& remap, ValueType type,
                      const SourceLocation& where);
   SlotId declareChecked(std::string_view qualified, ValueType type, Scope scope,
@@ -134,6 +156,7 @@ class Builder final : public BuildContext {
   std::unordered_map<std::string, KindLookup> kinds_;                   // by node ID: see lookUp
   const std::pair<const std::string, KindLookup>* lastKind_ = nullptr;  // lookUp's last answer
   std::vector<ScopeFrame> scopes_;
+  std::vector<CallUse> calls_;      // by ScopeFrame::call
   std::vector<std::string> stack_;  // definitions being compiled, for cycle detection
   // Every definition compileReference compiled, from anywhere: what a check need not compile on
   // its own.

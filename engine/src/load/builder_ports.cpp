@@ -217,6 +217,7 @@ void Builder::compilePending() {
 
 void Builder::finish() {
   compilePending();
+  reportUnusedRemaps();  // after the scripts, whose names are uses too
   for (auto& f : whenBuilt_) f();
   whenBuilt_.clear();
 }

@@ -18,10 +18,46 @@ std::size_t grownSize(SlotId slot, std::size_t schemaSize) {
 
 void Builder::pushScope(const std::string& prefix, std::map<std::string, Remap> remaps,
                         bool autoremap) {
-  scopes_.push_back({prefix, std::move(remaps), autoremap, {}});
+  scopes_.push_back({prefix, std::move(remaps), autoremap, {}, kNoCall});
 }
 
 void Builder::popScope() { scopes_.pop_back(); }
+
+void Builder::declareArgument(const std::string& name) {
+  if (const std::size_t call = scopes_.back().call; call != kNoCall)
+    calls_[call].declared.insert(name);
+}
+
+// A name looked up in the scope of a call with remaps: what the call's remaps are checked
+// against (reportUnusedRemaps).
+void Builder::noteUse(const ScopeFrame& frame, const std::string& name) {
+  if (frame.call != kNoCall) calls_[frame.call].used.insert(name);
+}
+
+// A key remap of a call made in the current scope (`where="{target}"`) uses `target` here as
+// resolve would, whether or not the called definition reads `where`: if it does not, that is the
+// inner call's mistake, reported there once, and not again as an unused `target` of every call
+// around it. The walk of resolve, noting the names it passes and declaring nothing.
+void Builder::passOn(std::string_view key) {
+  for (std::size_t level = scopes_.size() - 1; level > 0 && !key.empty() && key[0] != '@';) {
+    const ScopeFrame& f = scopes_[level];
+    const std::string name(key);
+    if (f.locals.count(name)) return;
+    auto r = f.remaps.find(name);
+    if (r == f.remaps.end()) {
+      const SlotId global = schema_.find(key);
+      if (global != kNoSlot && schema_.info(global).scope <= Scope::Robot) return;
+    }
+    noteUse(f, name);
+    if (r != f.remaps.end() && r->second.isLiteral) return;
+    if (r != f.remaps.end()) {
+      key = r->second.parentKey;
+    } else if (!f.autoremap || key[0] == '_') {
+      return;
+    }
+    --level;
+  }
+}
 
 SlotId Builder::declareChecked(std::string_view qualified, ValueType type, Scope scope,
                                const SourceLocation& where) {
@@ -74,6 +110,7 @@ SlotId Builder::resolve(std::size_t level, std::string_view key, ValueType type,
       if (global != kNoSlot && schema_.info(global).scope <= Scope::Robot)
         return create ? declareChecked(key, type, schema_.info(global).scope, where) : global;
     }
+    noteUse(f, name);
     if (r != f.remaps.end()) {
       if (!r->second.isLiteral) {
         key = r->second.parentKey;  // lives in the frame as long as the build
