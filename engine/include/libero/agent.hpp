@@ -23,6 +23,11 @@ struct ProgramLineage {
   std::vector<std::uint32_t> origin;
 };
 
+// The lineage of every instance made whole from its program (Agent::setProgram): one object,
+// so that an edit prepared for one fresh instance of a program fits any other. A robot that
+// takes a role after the reloader's snapshot then finds an edit made for it (docs/reload.md).
+const std::shared_ptr<const ProgramLineage>& freshLineage();
+
 struct InstanceEdit;
 
 // A hot reload prepared off the loop thread (docs/reload.md, "The swap"): an edit of the
@@ -95,7 +100,7 @@ class Agent {
   MotionCommand motion_;
   std::mt19937_64 rng_;
   std::shared_ptr<const Program> program_;
-  std::shared_ptr<const ProgramLineage> lineage_ = std::make_shared<const ProgramLineage>();
+  std::shared_ptr<const ProgramLineage> lineage_ = freshLineage();
   std::unique_ptr<Behavior> root_;
   std::vector<std::pair<ParamId, Value>> overrides_;
   std::uint64_t cycle_ = 0;

@@ -187,9 +187,12 @@ bool Reloader::request(bool all, bool waiting) {
   job_->all = all;
   for (const Role& r : roles_) {  // robots and programs: read here, on the thread that changes them
     job_->running.push_back(r.team->program(r.key));
+    // One edit for each robot of the role, of its instance, and one for each other robot of
+    // the team, of a fresh instance: a robot that takes the role before the swap (a role swap
+    // makes a fresh instance) then has one too, and does not rebuild its instance at the swap.
     auto& lineages = job_->lineages.emplace_back();
     for (const TeamRobot& robot : r.team->robots())
-      if (robot.role == r.key) lineages.push_back(robot.agent->lineage());
+      lineages.push_back(robot.role == r.key ? robot.agent->lineage() : freshLineage());
     job_->players.push_back(lineages.size());
   }
   busy_ = true;

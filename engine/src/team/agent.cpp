@@ -8,6 +8,12 @@
 
 namespace libero {
 
+const std::shared_ptr<const ProgramLineage>& freshLineage() {
+  static const std::shared_ptr<const ProgramLineage> fresh =
+      std::make_shared<const ProgramLineage>();
+  return fresh;
+}
+
 Agent::Agent(BlackboardSchema& schema, ParamTable& params, std::uint64_t seed)
     : schema_(schema),
       params_(params),
@@ -42,8 +48,7 @@ void Agent::setProgram(std::shared_ptr<const Program> program) {
   blackboard_.resetScope(Scope::Subtree);
   values_.resize(params_);
   program_ = std::move(program);
-  lineage_ =
-      std::make_shared<const ProgramLineage>();  // a new object: prepared edits no longer fit
+  lineage_ = freshLineage();  // edits prepared for a fresh instance of `program` fit this one
   root_ = program_ ? program_->instantiate() : nullptr;
 }
 

@@ -241,17 +241,38 @@ TEST_CASE("reload: an edit prepared for another instance is not applied; the swa
   RunningBig run(2);
   Fixture& f = run.f;
   Agent& agent = run.agent;
-  auto program = run.program;
   auto next = build(f, big(2, 1));
   PreparedInstance prepared = editAhead(agent, agent.program(), next);
-  agent.setProgram(program);  // a role swap between the request and the swap: a new instance
-  agent.tick(0.1, nullptr);
+  // Made for an instance of another lineage (one that went through other reloads).
+  prepared.fromLineage = std::make_shared<const ProgramLineage>();
   const Behavior* c = agent.root()->children()[0]->children()[0]->children()[0].get();
   f.journal.events.clear();
   agent.reloadProgram(next, {}, &prepared);
   CHECK(prepared.edit->subtrees.front() != nullptr);  // not used
   CHECK(f.journal.str() == "halt:E");                 // the matching rule, by path
   CHECK(agent.root()->children()[0]->children()[0]->children()[0].get() == c);  // moved leaf
+  CHECK(agent.program() == next);
+}
+
+TEST_CASE(
+    "reload: an edit prepared for a fresh instance fits another fresh instance of the program "
+    "(a role swap between the snapshot and the swap)",
+    "[reload]") {
+  RunningBig run(2);
+  Fixture& f = run.f;
+  Agent& agent = run.agent;
+  auto next = build(f, big(2, 1));
+  PreparedInstance prepared = editAhead(agent, agent.program(), next);
+  agent.setProgram(run.program);  // the role swap: a new, fresh instance
+  agent.tick(0.1, nullptr);
+  const std::vector<Node> before = nodes(agent);
+  f.journal.events.clear();
+  agent.reloadProgram(next, {}, &prepared);
+  CHECK(prepared.edit->subtrees.front() == nullptr);  // used: the edit was applied in place
+  CHECK(f.journal.str() == "halt:E");
+  const std::vector<Node> after = nodes(agent);
+  REQUIRE(after.size() == before.size());
+  for (std::size_t k = 0; k + 1 < after.size(); ++k) CHECK(after[k].object == before[k].object);
   CHECK(agent.program() == next);
 }
 

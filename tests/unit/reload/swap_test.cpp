@@ -230,8 +230,8 @@ TEST_CASE("reload: a team's parameter table takes a build's new declarations", "
 }
 
 TEST_CASE(
-    "reloader: each robot takes the edit prepared for its own instance, whoever else changed "
-    "role between the worker's snapshot and the swap",
+    "reloader: each robot takes the edit prepared for its own instance, whoever changed role "
+    "between the worker's snapshot and the swap",
     "[reload]") {
   // Three robots play `big`, each with an instance of its own lineage (each swapped out and
   // back once); a fourth plays `rest`.
@@ -263,16 +263,20 @@ TEST_CASE(
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   REQUIRE(reloader.pending());
-  // Robot 1 leaves the role before the swap: robots 2 and 3 are now the first two of `big`.
+  // Before the swap, robot 1 leaves the role (robots 2 and 3 are now the first two of `big`)
+  // and robot 4 takes it, with a fresh instance of the old program.
   REQUIRE(t.team->requestRole(1, "rest"));
+  REQUIRE(t.team->requestRole(4, "big"));
   t.team->applyPendingRoles();
+  t.tick(0.1);
+  before[3] = t.objects(t.team->robots()[3]);
   REQUIRE(reloader.poll(log));
-  for (std::size_t k : {1u, 2u}) {  // robots 2 and 3: edited in place, every other node kept
+  for (std::size_t k : {1u, 2u, 3u}) {  // robots 2-4: edited in place, every other node kept
     std::vector<const Behavior*> now = t.objects(t.team->robots()[k]);
     REQUIRE(now.size() == before[k].size());
     now.pop_back();  // E, the edited node
     before[k].pop_back();
     CHECK(now == before[k]);
   }
-  CHECK(reloader.stats().lastKeptNodes == 2 * (before[1].size()));
+  CHECK(reloader.stats().lastKeptNodes == 3 * (before[1].size()));
 }
