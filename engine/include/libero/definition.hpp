@@ -28,7 +28,8 @@ struct NodeDef {
 
   // Inline: called with a literal ("name", "ID") for every element of a build, the comparison
   // becomes a length check and a load (a call to memcmp each was 5% of a big tree's build).
-  const AttributeDef* attribute(std::string_view name) const {
+  // Forced: GCC stopped inlining it into the builder's compileNode when that grew.
+  [[gnu::always_inline]] const AttributeDef* attribute(std::string_view name) const {
     for (const auto& a : attributes)
       if (a.name == name) return &a;
     return nullptr;

@@ -342,8 +342,17 @@ void Builder::reportUnknownKind(const NodeDef& def, const std::string& id) {
 // does not hide the errors under it (issue #2): its children, and its own pre/post-condition
 // scripts, which do not depend on its kind. Its child count and ports depend on the kind and
 // are not guessed at. The specs made here belong to a build that fails.
+namespace {
+// Where the scripts of an element of unknown kind are compiled to: a build that has one fails,
+// so it is never instantiated. Its own type, not a KindSpec: a second makeSpec<KindSpec> call
+// kept GCC from inlining the first into compileNode (+2% instructions for a 10,000-node build).
+struct UnknownKindSpec final : NodeSpec {
+  std::unique_ptr<Behavior> create(const Instantiator&) const override { return nullptr; }
+};
+}  // namespace
+
 void Builder::checkBelowUnknown(const NodeDef& def, std::string_view path) {
-  auto* placeholder = makeSpec<KindSpec>(def, def.tag, path);  // no kind: never instantiated
+  auto* placeholder = makeSpec<UnknownKindSpec>(def, def.tag, path);
   hooks(def, *placeholder);
   const ChildPaths paths(path, def.children);
   for (std::size_t i = 0; i < def.children.size(); ++i) compileNode(def.children[i], paths[i]);
