@@ -204,6 +204,36 @@ void BM_CycleNormal(benchmark::State& state) {
 }
 BENCHMARK(BM_CycleNormal)->Unit(benchmark::kMicrosecond);
 
+// A cycle of the loop: its time (the loop thread's CPU time, or wall time where the platform
+// runs too), its poll's, whether it swapped, and its longest robot tick.
+struct Cycle {
+  double time = 0, poll = 0, tick = 0;
+  bool swapped = false;
+};
+
+// One reload as the loop sees it: ask the editor, then cycle until the poll that swaps, and one
+// cycle more (it writes the swap's log line).
+template <class F>
+void runReload(Editor& editor, F cycle, std::vector<Cycle>& out) {
+  editor.ask();
+  out.clear();
+  do out.push_back(cycle());
+  while (!out.back().swapped);
+  out.push_back(cycle());
+}
+
+// The baseline after a reload: as many cycles with nothing to reload. Appends their longest
+// ticks to `ticks` and returns the longest.
+template <class F>
+double runIdle(F cycle, std::size_t n, std::vector<double>& ticks) {
+  double longest = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    ticks.push_back(cycle().tick);
+    longest = std::max(longest, ticks.back());
+  }
+  return longest;
+}
+
 // One iteration is one reload as the match loop sees it, then as many cycles with nothing to
 // reload. The reload: edit the file, run cycles (poll + five ticks) until the worker's program
 // is live, and one cycle more (it writes the swap's log line). The idle cycles that follow are
@@ -223,18 +253,13 @@ void BM_CycleDuringReload(benchmark::State& state) {
   Editor editor([&s] { s.save(); });
   std::ostringstream log;
   double t = 0;
-  // A cycle: its CPU time, its poll's, whether it swapped, and its longest robot tick.
-  struct Cycle {
-    double cpu = 0, poll = 0, tick = 0;
-    bool swapped = false;
-  };
   auto cycle = [&] {
     Cycle c;
     const double c0 = threadCpuSeconds();
     c.swapped = reloader.poll(log);
     c.poll = threadCpuSeconds() - c0;
     c.tick = s.tickLongest(t += 1.0 / 30);
-    c.cpu = threadCpuSeconds() - c0;
+    c.time = threadCpuSeconds() - c0;
     return c;
   };
   double normal = 0, swapCycle = 0, beforeSwap = 0, afterSwap = 0, swapPoll = 0, afterPoll = 0;
@@ -246,44 +271,34 @@ void BM_CycleDuringReload(benchmark::State& state) {
   std::vector<double> reloadLongest, idleLongest;
   std::vector<Cycle> reload;
   for (auto _ : state) {
-    editor.ask();
-    reload.clear();
-    do reload.push_back(cycle());
-    while (!reload.back().swapped);
-    reload.push_back(cycle());
+    runReload(editor, cycle, reload);
     const std::size_t n = reload.size(), swap = n - 2;
     double longestTick = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const Cycle& c = reload[k];
       longestTick = std::max(longestTick, c.tick);
-      longest = std::max(longest, c.cpu);
+      longest = std::max(longest, c.time);
       if (k + 1 < swap) {  // a normal cycle: the worker checks, or builds
-        normal += c.cpu;
+        normal += c.time;
         ++normalCycles;
         normalTick.push_back(c.tick);
-        longestNormal = std::max(longestNormal, c.cpu);
+        longestNormal = std::max(longestNormal, c.time);
       }
     }
     if (swap > 0) {
-      beforeSwap += reload[swap - 1].cpu;
+      beforeSwap += reload[swap - 1].time;
       beforeSwapTick.push_back(reload[swap - 1].tick);
     }
-    swapCycle += reload[swap].cpu;
+    swapCycle += reload[swap].time;
     swapPoll += reload[swap].poll;
     swapTick.push_back(reload[swap].tick);
-    afterSwap += reload[n - 1].cpu;
+    afterSwap += reload[n - 1].time;
     afterPoll += reload[n - 1].poll;
     afterSwapTick.push_back(reload[n - 1].tick);
     reloadLongest.push_back(longestTick);
     reloadCycles += static_cast<long>(n);
     // The baseline: as many cycles with nothing to reload.
-    double idleLongestTick = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double tick = cycle().tick;
-      idleTick.push_back(tick);
-      idleLongestTick = std::max(idleLongestTick, tick);
-    }
-    idleLongest.push_back(idleLongestTick);
+    idleLongest.push_back(runIdle(cycle, n, idleTick));
   }
   const double reloads = static_cast<double>(state.iterations());
   const double mean = normal / static_cast<double>(std::max(1L, normalCycles));
@@ -387,12 +402,6 @@ void BM_MatchCycleDuringReload(benchmark::State& state) {
   reloader.interval = 0;
   Editor editor([&s] { s.save(); });
   std::ostringstream log;
-  // Per cycle: its time (steady clock, poll and Match::cycle), its poll's, whether it swapped,
-  // and its longest robot tick.
-  struct Cycle {
-    double time = 0, poll = 0, tick = 0;
-    bool swapped = false;
-  };
   using Clock = std::chrono::steady_clock;
   Clock::time_point last;
   double longestTick = 0;
@@ -417,11 +426,7 @@ void BM_MatchCycleDuringReload(benchmark::State& state) {
   std::vector<double> reloadLongest, idleLongest;
   std::vector<Cycle> reload;
   for (auto _ : state) {
-    editor.ask();
-    reload.clear();
-    do reload.push_back(cycle());
-    while (!reload.back().swapped);
-    reload.push_back(cycle());
+    runReload(editor, cycle, reload);
     const std::size_t n = reload.size(), swap = n - 2;
     double longest = 0;
     for (std::size_t k = 0; k < n; ++k) {
@@ -435,13 +440,7 @@ void BM_MatchCycleDuringReload(benchmark::State& state) {
     swapPoll.push_back(reload[swap].poll);
     swapTick.push_back(reload[swap].tick);
     reloadLongest.push_back(longest);
-    double idleLongestTick = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double tick = cycle().tick;
-      idleTick.push_back(tick);
-      idleLongestTick = std::max(idleLongestTick, tick);
-    }
-    idleLongest.push_back(idleLongestTick);
+    idleLongest.push_back(runIdle(cycle, n, idleTick));
     if (s.match->finished()) state.SkipWithError("the match ended");
   }
   const double cycleMedian = median(normal), tick = median(normalTick);
