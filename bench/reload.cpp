@@ -1,31 +1,24 @@
 // Hot reload figures: save -> live latency for a 1,000-node program, and the longest cycle and
-// robot tick during a reload vs a normal cycle's, for that program and for the shipped team's
-// match on sim2d. The build runs on the reloader's worker thread; the loop thread's cycles only
-// poll, and one of them swaps the finished program in.
+// robot tick during a reload vs a normal cycle's (bench/match_reload.cpp: the same in the
+// shipped team's match). The build runs on the reloader's worker thread; the loop thread's
+// cycles only poll, and one of them swaps the finished program in.
 #include <libero/match.hpp>
-#include <libero/platform.hpp>
-#include <libero/plugin_loader.hpp>
 #include <libero/reloader.hpp>
-#include <libero/roles.hpp>
+
+#include "reload_support.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <sstream>
-#include <thread>
+#include <stdexcept>
 #include <vector>
 
-#include <pthread.h>
-#include <sched.h>
-
 using namespace libero;
-namespace fs = std::filesystem;
+using namespace libero::bench;
 
 namespace {
 
@@ -43,17 +36,6 @@ std::string tree(int edit) {
   x << "<Sleep name=\"edit\" msec=\"" << 1000 + edit << "\"/>";
   x << "</ReactiveSequence></BehaviorTree></root>\n";
   return x.str();
-}
-
-// The bench's files live in memory (tmpfs) where there is one. On this machine kind (a VM whose
-// disk is emulated by the host), saving a file to disk stalled the loop thread's core for tens of
-// microseconds 10-20 cycles later, even with no reloader polling at all: a cost of the VM's
-// disk, not of a reload, and one a robot's editor (another machine, or another process writing
-// to a real disk) does not put on the loop thread.
-fs::path scratchDir() {
-  std::error_code ec;
-  const fs::path shm = "/dev/shm";
-  return (fs::is_directory(shm, ec) ? shm : fs::temp_directory_path()) / "libero-bench-reload";
 }
 
 struct Setup {
@@ -108,64 +90,6 @@ struct Setup {
   }
 };
 
-// The editor: another process in a match, here a thread on another core than the loop thread,
-// which saves the next version of the file when asked. Made on the loop thread, the edit (its
-// text, the file system's code) evicted the lines the next cycle ticks (+50 us, measured), and
-// a loop thread that waited for it, even spinning, lost its core and its cache to the machine's
-// other work when that was busy: neither is the reloader's. So the loop thread only asks (an
-// atomic) and goes on with its cycles; the editor looks every 200 us. Checks that start before
-// the file is saved find nothing and are normal cycles, as in a match.
-class Editor {
- public:
-  explicit Editor(std::function<void()> save) : save_(std::move(save)) {
-    const int loop = sched_getcpu();
-    cpu_set_t mine, others;
-    CPU_ZERO(&mine);
-    CPU_ZERO(&others);
-    for (int c = 0; c < CPU_SETSIZE; ++c) CPU_SET(c, c == loop ? &mine : &others);
-    pinned_ = loop >= 0 && std::thread::hardware_concurrency() > 1 &&
-              pthread_getaffinity_np(pthread_self(), sizeof(saved_), &saved_) == 0 &&
-              pthread_setaffinity_np(pthread_self(), sizeof(mine), &mine) == 0;
-    thread_ = std::thread([this, others] {
-      if (pinned_) pthread_setaffinity_np(pthread_self(), sizeof(others), &others);
-      for (int made = 0; !stop_.load();) {
-        if (asked_.load() == made) {
-          std::this_thread::sleep_for(std::chrono::microseconds(200));
-          continue;
-        }
-        save_();
-        ++made;
-      }
-    });
-  }
-  ~Editor() {
-    stop_.store(true);
-    thread_.join();
-    if (pinned_) pthread_setaffinity_np(pthread_self(), sizeof(saved_), &saved_);
-  }
-  void ask() { asked_.fetch_add(1); }
-
- private:
-  std::function<void()> save_;
-  cpu_set_t saved_{};
-  bool pinned_ = false;
-  std::atomic<int> asked_{0};
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-};
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-
-double threadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 // Save -> live, excluding the polling interval: write the file, then check() has the worker
 // build it and swaps it in. Counters: the worker's build and the loop thread's swap.
 void BM_SaveToLive(benchmark::State& state) {
@@ -203,36 +127,6 @@ void BM_CycleNormal(benchmark::State& state) {
   state.counters["longest_us"] = 1e6 * longest;
 }
 BENCHMARK(BM_CycleNormal)->Unit(benchmark::kMicrosecond);
-
-// A cycle of the loop: its time (the loop thread's CPU time, or wall time where the platform
-// runs too), its poll's, whether it swapped, and its longest robot tick.
-struct Cycle {
-  double time = 0, poll = 0, tick = 0;
-  bool swapped = false;
-};
-
-// One reload as the loop sees it: ask the editor, then cycle until the poll that swaps, and one
-// cycle more (it writes the swap's log line).
-template <class F>
-void runReload(Editor& editor, F cycle, std::vector<Cycle>& out) {
-  editor.ask();
-  out.clear();
-  do out.push_back(cycle());
-  while (!out.back().swapped);
-  out.push_back(cycle());
-}
-
-// The baseline after a reload: as many cycles with nothing to reload. Appends their longest
-// ticks to `ticks` and returns the longest.
-template <class F>
-double runIdle(F cycle, std::size_t n, std::vector<double>& ticks) {
-  double longest = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    ticks.push_back(cycle().tick);
-    longest = std::max(longest, ticks.back());
-  }
-  return longest;
-}
 
 // One iteration is one reload as the match loop sees it, then as many cycles with nothing to
 // reload. The reload: edit the file, run cycles (poll + five ticks) until the worker's program
@@ -330,130 +224,5 @@ void BM_CycleDuringReload(benchmark::State& state) {
 BENCHMARK(BM_CycleDuringReload)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-
-// The shipped team's match on sim2d (docs/getting-started.md), as an author edits
-// trees/striker.xml while it runs: each edit moves the kick target of the striker's
-// TacticalApproach a centimetre, so one leaf of a role three robots play changes. The team files
-// are copied into the scratch folder. Per cycle: poll, then Match::cycle (sense, director,
-// tuners, tick and act for each of the ten robots, then the simulator's step); a robot's tick is
-// the time from one robot's afterTick to the next one's. The same figures as above, against the
-// cycles after each reload.
-struct MatchSetup {
-  fs::path dir = scratchDir() / "match";
-  Registry registry;
-  PluginLoader plugins;
-  std::unique_ptr<TeamRuntime> home, away;
-  std::unique_ptr<Platform> platform;
-  std::unique_ptr<Match> match;
-  std::string striker, text;
-  int edits = 0;
-  MatchSetup() {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    for (const char* d : {"roles", "trees"})
-      fs::copy(fs::path(LIBERO_SOURCE_DIR) / d, dir / d, fs::copy_options::recursive);
-    striker = (dir / "trees" / "striker.xml").string();
-    std::ostringstream in;
-    in << std::ifstream(striker).rdbuf();
-    text = in.str();
-    Diagnostics diag;
-    registerBuiltinNodes(registry);
-    plugins.addDefaultFolders();
-    plugins.loadAll(registry, diag);
-    home = team((dir / "roles" / "libero.yaml").string(), 0, diag);
-    away = team((dir / "roles" / "baseline.yaml").string(), 1, diag);
-    PlatformConfig pc;
-    pc.robotsPerTeam = 5;
-    pc.options["half_duration"] = "100000";
-    if (home && away) platform = plugins.createPlatform("sim2d", pc, registry, diag);
-    if (!platform) throw std::runtime_error(diag.str());
-    match = std::make_unique<Match>(*platform, std::vector<TeamRuntime*>{home.get(), away.get()});
-    for (int c = 0; c < 600; ++c) match->cycle();  // to kick-off and into play
-  }
-  std::unique_ptr<TeamRuntime> team(const std::string& file, int side, Diagnostics& diag) {
-    TeamDef def;
-    if (!loadTeam(file, def, diag)) return nullptr;
-    def.robots.resize(5);
-    // Roles stay put: this bench's cycles run back to back, 40 of them (1.3 s of play) while the
-    // worker builds, and the dynamic striker rule then swaps roles under most reloads, which a
-    // match at 30 Hz does not see (a role swap in that window makes a robot rebuild its instance
-    // on the loop thread).
-    def.assignment = "fixed";
-    def.assignmentOptions.clear();
-    auto t = std::make_unique<TeamRuntime>(side, std::move(def), registry);
-    return t->build(diag) ? std::move(t) : nullptr;
-  }
-  // As Setup::save: the whole text to a new file, renamed over the old one.
-  void save() {
-    const std::string from = "<Kick target=\"4.5;0\"/>";
-    std::string next = text;
-    next.replace(next.find(from), from.size(),
-                 "<Kick target=\"4.5;0.0" + std::to_string(++edits % 2 + 1) + "\"/>");
-    const auto t = fs::last_write_time(striker);
-    std::ofstream(striker + ".new") << next;
-    fs::last_write_time(striker + ".new", t + std::chrono::seconds(1));
-    fs::rename(striker + ".new", striker);
-  }
-};
-
-void BM_MatchCycleDuringReload(benchmark::State& state) {
-  MatchSetup s;
-  Reloader reloader({s.home.get(), s.away.get()});
-  reloader.interval = 0;
-  Editor editor([&s] { s.save(); });
-  std::ostringstream log;
-  using Clock = std::chrono::steady_clock;
-  Clock::time_point last;
-  double longestTick = 0;
-  s.match->afterTick = [&](TeamRuntime&, TeamRobot&) {
-    const auto now = Clock::now();
-    longestTick = std::max(longestTick, std::chrono::duration<double>(now - last).count());
-    last = now;
-  };
-  auto cycle = [&] {
-    Cycle c;
-    const auto t0 = Clock::now();
-    c.swapped = reloader.poll(log);
-    last = Clock::now();
-    c.poll = std::chrono::duration<double>(last - t0).count();
-    longestTick = 0;
-    s.match->cycle();
-    c.tick = longestTick;
-    c.time = std::chrono::duration<double>(Clock::now() - t0).count();
-    return c;
-  };
-  std::vector<double> normal, normalTick, swapCycle, swapPoll, swapTick, idleTick;
-  std::vector<double> reloadLongest, idleLongest;
-  std::vector<Cycle> reload;
-  for (auto _ : state) {
-    runReload(editor, cycle, reload);
-    const std::size_t n = reload.size(), swap = n - 2;
-    double longest = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      longest = std::max(longest, reload[k].tick);
-      if (k + 1 < swap) {
-        normal.push_back(reload[k].time);
-        normalTick.push_back(reload[k].tick);
-      }
-    }
-    swapCycle.push_back(reload[swap].time);
-    swapPoll.push_back(reload[swap].poll);
-    swapTick.push_back(reload[swap].tick);
-    reloadLongest.push_back(longest);
-    idleLongest.push_back(runIdle(cycle, n, idleTick));
-    if (s.match->finished()) state.SkipWithError("the match ended");
-  }
-  const double cycleMedian = median(normal), tick = median(normalTick);
-  state.counters["normal_us"] = 1e6 * cycleMedian;
-  state.counters["swap_poll_us"] = 1e6 * median(swapPoll);
-  state.counters["swap_ratio"] = median(swapCycle) / cycleMedian;
-  state.counters["tick_us"] = 1e6 * tick;
-  state.counters["swap_tick_ratio"] = median(swapTick) / tick;
-  state.counters["build_tick_ratio"] = tick / median(idleTick);
-  state.counters["longest_tick_ratio"] = median(reloadLongest) / median(idleLongest);
-  state.counters["cycles_per_reload"] =
-      static_cast<double>(normal.size() + 2 * swapCycle.size()) / state.iterations();
-}
-BENCHMARK(BM_MatchCycleDuringReload)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
