@@ -3,6 +3,7 @@
 #include <libero/node.hpp>
 #include <libero/status.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <utility>
@@ -30,7 +31,9 @@ class Behavior {
 
   Status status() const { return status_; }
   const NodeInfo& info() const { return *info_; }
-  std::span<const std::unique_ptr<Behavior>> children() const { return children_; }
+  std::span<const std::unique_ptr<Behavior>> children() const {
+    return {children_.get(), childCount_};
+  }
   void setHooks(const NodeHooks* hooks) { hooks_ = hooks; }
   const NodeHooks* hooks() const { return hooks_; }
 
@@ -85,23 +88,29 @@ class Behavior {
 
   // BT.CPP's haltChild: halt a RUNNING child, then reset it.
   static void haltChild(Behavior& child, TickContext& ctx) {
-    if (child.status_ == Status::Running) child.halt(ctx);
-    else child.status_ = Status::Idle;
+    if (child.status_ == Status::Running)
+      child.halt(ctx);
+    else
+      child.status_ = Status::Idle;
   }
   // haltChild on every child in index order (BT.CPP's resetAll).
   void haltChildren(TickContext& ctx) {
-    for (auto& c : children_) haltChild(*c, ctx);
+    for (std::uint32_t i = 0; i < childCount_; ++i) haltChild(*children_[i], ctx);
   }
   void setStatus(Status s) { status_ = s; }
   Behavior& child(std::size_t i) { return *children_[i]; }
-  std::size_t childCount() const { return children_.size(); }
-
-  std::vector<std::unique_ptr<Behavior>> children_;
+  std::size_t childCount() const { return childCount_; }
+  // Takes the children over (once, from the constructor of a node kind that has any).
+  void setChildren(std::vector<std::unique_ptr<Behavior>> children);
 
  private:
   Status tickHooked(TickContext& ctx);
+  // A fixed array, not a vector: the children never change in number after construction (a
+  // reload exchanges them one for one), and the vector's 24 bytes were a fifth of a leaf.
+  std::unique_ptr<std::unique_ptr<Behavior>[]> children_;
   const NodeInfo* info_;
   const NodeHooks* hooks_ = nullptr;
+  std::uint32_t childCount_ = 0;
   Status status_ = Status::Idle;
 };
 

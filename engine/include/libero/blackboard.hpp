@@ -16,8 +16,11 @@ std::string_view toString(Scope s);
 using SlotId = std::uint32_t;
 inline constexpr SlotId kNoSlot = ~SlotId{0};
 
+// 12 bytes: a big tree has about two slots a node, and a std::string key made a slot 40 bytes.
 struct SlotInfo {
-  std::string key;  // fully qualified: "ball_distance", or "Main/Approach/target" for subtree keys
+  // The key's characters in the schema's key text (BlackboardSchema::key).
+  std::uint32_t keyAt = 0;
+  std::uint16_t keySize = 0;
   ValueType type = ValueType::Any;  // Any: weakly typed, takes the type of its first write
   Scope scope = Scope::Role;
   // 1 + where its value after a reset is in the schema's initial values; 0: empty. Few slots
@@ -37,6 +40,11 @@ class BlackboardSchema {
   // Room for `more` slots beyond the current ones (a builder about to declare many).
   void reserve(std::size_t more);
   const SlotInfo& info(SlotId id) const { return slots_[id]; }
+  // The fully qualified key: "ball_distance", or "Main/Approach/target" for subtree keys. The
+  // view holds until the next declare.
+  std::string_view key(SlotId id) const {
+    return std::string_view(keys_).substr(slots_[id].keyAt, slots_[id].keySize);
+  }
   // The slot's value after a reset: empty unless a default or a literal remap gave one.
   const Value& initial(SlotId id) const;
   void setInitial(SlotId id, Value v);
@@ -54,6 +62,7 @@ class BlackboardSchema {
   void rehash(std::size_t size);
 
   std::vector<SlotInfo> slots_;
+  std::string keys_;  // every key's characters, one after the other
   std::vector<Value> initials_;
   // key -> slot: open addressing with linear probing over a power-of-two table. An entry is
   // the key hash's top 8 bits over slot + 1 in the low 24 (0: empty); keys are compared in

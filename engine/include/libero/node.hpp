@@ -48,14 +48,16 @@ struct NodeHooks {
 };
 
 // A port as resolved by the builder: a literal value or a blackboard slot. A program keeps one
-// per port of every node, so it holds views, not copies: the name is the manifest's (the registry
-// outlives every program built from it) and the literal lives in the program's arena.
+// per port of every node, so it holds pointers, not copies: the port's name, direction and type
+// are its manifest's (the registry outlives every program built from it) and the literal lives
+// in the program's arena. 24 bytes; with a name view and the type copied it was 32.
 struct PortBinding {
-  std::string_view name;
-  PortDirection direction = PortDirection::Input;
-  ValueType type = ValueType::Any;
-  SlotId slot = kNoSlot;                // kNoSlot: literal
+  const PortSpec* spec = nullptr;
   const Value* literalValue = nullptr;  // set for a literal port only
+  SlotId slot = kNoSlot;                // kNoSlot: literal
+  std::string_view name() const { return spec->name; }
+  PortDirection direction() const { return spec->direction; }
+  ValueType type() const { return spec->type; }
   // The literal, or an empty Value for a port bound to a slot (or left unbound by an error).
   const Value& literal() const { return literalValue ? *literalValue : kNoValue; }
   static const Value kNoValue;
@@ -77,17 +79,21 @@ T zeroValue() {
     return T{};
 }
 
+// An input bound to an entry that was never written: names the port and the key (out of line,
+// as it is cold).
+[[noreturn]] void throwUnsetInput(const TickContext& ctx, const PortBinding& binding);
+
 template <class T>
 class Input {
  public:
   Input() = default;
-  // `port` is the manifest's port name, which outlives the instance.
-  Input(SlotId slot, T literal, const NodeInfo* node, std::string_view port)
-      : slot_(slot), literal_(std::move(literal)), node_(node), port_(port) {}
+  // `binding` is the program's, which outlives every instance of it.
+  Input(const PortBinding& binding, T literal)
+      : literal_(std::move(literal)), binding_(&binding), slot_(binding.slot) {}
   const T& get(const TickContext& ctx) const {
     if (slot_ == kNoSlot) return literal_;
     if (const T* v = ctx.blackboard->get<T>(slot_)) return *v;
-    throw PortError(unsetMessage());
+    throwUnsetInput(ctx, *binding_);  // bound to a slot: made from a binding
   }
   // The value, or fallback when the entry has not been written yet.
   const T& getOr(const TickContext& ctx, const T& fallback) const {
@@ -101,15 +107,11 @@ class Input {
   SlotId slot() const { return slot_; }
 
  private:
-  std::string unsetMessage() const {
-    return "input port '" + std::string(port_) + "' of " +
-           (node_ ? std::string(node_->path) : std::string("?")) +
-           " reads a blackboard entry that was never written";
-  }
-  SlotId slot_ = kNoSlot;
+  // The node and the port's name are the binding's: one pointer instead of a node pointer and
+  // a name view, in every input of every robot's instance.
   T literal_ = zeroValue<T>();
-  const NodeInfo* node_ = nullptr;
-  std::string_view port_;
+  const PortBinding* binding_ = nullptr;
+  SlotId slot_ = kNoSlot;
 };
 
 template <class T>
@@ -159,7 +161,7 @@ class NodeConfig {
     if (b.slot == kNoSlot) {
       if (const T* v = std::get_if<T>(&b.literal())) literal = *v;
     }
-    return Input<T>(b.slot, literal, &info_, b.name);
+    return Input<T>(b, literal);
   }
   template <class T>
   Output<T> output(const std::string& port) const {

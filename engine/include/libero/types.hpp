@@ -8,7 +8,9 @@
 
 namespace libero {
 
-using Vec2 = Eigen::Vector2d;
+// Unaligned: an aligned Eigen::Vector2d made every Value (and so every blackboard slot) 48 bytes
+// instead of 40, for vectorisation that two doubles do not need.
+using Vec2 = Eigen::Matrix<double, 2, 1, Eigen::DontAlign>;
 
 // A pose on the field: position in metres, heading in radians (counter-clockwise from +x).
 struct Pose2 {
@@ -38,13 +40,20 @@ std::string formatValue(const Value& v);
 
 template <class T>
 constexpr ValueType valueTypeOf() {
-  if constexpr (std::is_same_v<T, bool>) return ValueType::Bool;
-  else if constexpr (std::is_same_v<T, std::int64_t>) return ValueType::Int;
-  else if constexpr (std::is_same_v<T, double>) return ValueType::Double;
-  else if constexpr (std::is_same_v<T, std::string>) return ValueType::String;
-  else if constexpr (std::is_same_v<T, Vec2>) return ValueType::Vec2;
-  else if constexpr (std::is_same_v<T, Pose2>) return ValueType::Pose2;
-  else static_assert(sizeof(T) == 0, "not a Libero value type");
+  if constexpr (std::is_same_v<T, bool>)
+    return ValueType::Bool;
+  else if constexpr (std::is_same_v<T, std::int64_t>)
+    return ValueType::Int;
+  else if constexpr (std::is_same_v<T, double>)
+    return ValueType::Double;
+  else if constexpr (std::is_same_v<T, std::string>)
+    return ValueType::String;
+  else if constexpr (std::is_same_v<T, Vec2>)
+    return ValueType::Vec2;
+  else if constexpr (std::is_same_v<T, Pose2>)
+    return ValueType::Pose2;
+  else
+    static_assert(sizeof(T) == 0, "not a Libero value type");
 }
 
 }  // namespace libero

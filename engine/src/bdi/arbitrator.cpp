@@ -15,7 +15,7 @@ std::unique_ptr<Behavior> ArbitratorSpec::create(const Instantiator& in) const {
 
 Arbitrator::Arbitrator(const ArbitratorSpec& spec, std::vector<std::unique_ptr<Behavior>> children)
     : Behavior(spec.info), spec_(&spec) {
-  children_ = std::move(children);
+  setChildren(std::move(children));
   options_.reserve(spec.options.size());
   applicable_.resize(spec.options.size());
   reason_.reserve(256);
@@ -25,19 +25,19 @@ Arbitrator::Arbitrator(const ArbitratorSpec& spec, std::vector<std::unique_ptr<B
     c.constant = cs.constant;
     c.slot = cs.slot;
     c.script = cs.script;
-    if (cs.node >= 0) c.node = children_[static_cast<std::size_t>(cs.node)].get();
+    if (cs.node >= 0) c.node = &child(static_cast<std::size_t>(cs.node));
     return c;
   };
   for (const ArbitratorOptionSpec& os : spec.options) {
     Option o;
     o.spec = &os;
-    o.body = children_[static_cast<std::size_t>(os.body)].get();
+    o.body = &child(static_cast<std::size_t>(os.body));
     if (os.bodyIsArbitrator) {
       o.bodyArbitrator = dynamic_cast<Arbitrator*>(o.body);
       if (!o.bodyArbitrator)
         throw std::logic_error("option " + os.name + ": body is not an arbitrator");
     }
-    if (os.update >= 0) o.update = children_[static_cast<std::size_t>(os.update)].get();
+    if (os.update >= 0) o.update = &child(static_cast<std::size_t>(os.update));
     o.invoke = condition(os.invoke);
     o.commit = condition(os.commit);
     options_.push_back(o);

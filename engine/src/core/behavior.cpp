@@ -1,6 +1,7 @@
 #include <libero/behavior.hpp>
 #include <libero/expression.hpp>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace libero {
@@ -22,6 +23,14 @@ void reportError(TickContext& ctx, const NodeInfo* node, const std::string& mess
     std::fprintf(stderr, "libero: %s%s%s\n", node ? node->where.str().c_str() : "",
                  node ? ": " : "", message.c_str());
   }
+}
+
+void Behavior::setChildren(std::vector<std::unique_ptr<Behavior>> children) {
+  childCount_ = static_cast<std::uint32_t>(children.size());
+  children_.reset();
+  if (children.empty()) return;
+  children_ = std::make_unique<std::unique_ptr<Behavior>[]>(children.size());
+  std::move(children.begin(), children.end(), children_.get());
 }
 
 Status Behavior::tick(TickContext& ctx) {

@@ -40,7 +40,8 @@ std::size_t BlackboardSchema::place(std::string_view key, std::uint64_t hash) co
   for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
     const std::uint32_t e = index_[i];
     if (e == 0) return i;
-    if ((e & ~kSlotMask) == tagOf(hash) && slots_[slotOf(e)].key == key) return i;
+    if ((e & ~kSlotMask) == tagOf(hash) && this->key(static_cast<SlotId>(slotOf(e))) == key)
+      return i;
   }
 }
 
@@ -48,8 +49,9 @@ std::size_t BlackboardSchema::place(std::string_view key, std::uint64_t hash) co
 void BlackboardSchema::rehash(std::size_t size) {
   index_.assign(size, 0);
   for (std::size_t s = 0; s < slots_.size(); ++s) {
-    const std::uint64_t h = hashOf(slots_[s].key);
-    index_[place(slots_[s].key, h)] = entry(h, s);
+    const std::string_view k = key(static_cast<SlotId>(s));
+    const std::uint64_t h = hashOf(k);
+    index_[place(k, h)] = entry(h, s);
   }
 }
 
@@ -60,9 +62,13 @@ SlotId BlackboardSchema::declare(std::string_view key, ValueType type, Scope sco
   std::uint32_t& e = index_[place(key, h)];
   if (e == 0) {
     if (slots_.size() >= kSlotMask) throw std::length_error("more than 16M blackboard entries");
+    if (key.size() > 0xffff || keys_.size() + key.size() > 0xffffffffu)
+      throw std::length_error("blackboard key too long: " + std::string(key.substr(0, 64)));
     e = entry(h, slots_.size());
-    SlotInfo& slot = slots_.emplace_back();  // the key written in place, not moved there
-    slot.key.assign(key);
+    SlotInfo& slot = slots_.emplace_back();
+    slot.keyAt = static_cast<std::uint32_t>(keys_.size());
+    slot.keySize = static_cast<std::uint16_t>(key.size());
+    keys_.append(key);
     slot.type = type;
     slot.scope = scope;
     return static_cast<SlotId>(slots_.size() - 1);
@@ -99,13 +105,15 @@ void BlackboardSchema::extend(const BlackboardSchema& grown, const std::vector<S
   }
   const std::size_t known = slots_.size();
   for (std::size_t i = known; i < grown.slots_.size(); ++i) slots_.push_back(grown.slots_[i]);
+  keys_.append(grown.keys_, keys_.size());  // a copy of this schema: these keys are its prefix
   if (grown.index_.size() > index_.size()) {
     index_ = grown.index_;  // the same keys with the same ids: its table is valid here
     return;
   }
   for (std::size_t i = known; i < slots_.size(); ++i) {
-    const std::uint64_t h = hashOf(slots_[i].key);
-    index_[place(slots_[i].key, h)] = entry(h, i);
+    const std::string_view k = key(static_cast<SlotId>(i));
+    const std::uint64_t h = hashOf(k);
+    index_[place(k, h)] = entry(h, i);
   }
 }
 
@@ -126,6 +134,7 @@ void BlackboardSchema::setInitial(SlotId id, Value v) {
 
 void BlackboardSchema::reserve(std::size_t more) {
   slots_.reserve(slots_.size() + more);
+  keys_.reserve(keys_.size() + 8 * more);  // a guess: short keys are the many
   const std::size_t size = tableSize(slots_.size() + more);
   if (size > index_.size()) rehash(size);
 }
@@ -139,7 +148,7 @@ SlotId BlackboardSchema::find(std::string_view key) const {
 std::vector<std::string> BlackboardSchema::keys() const {
   std::vector<std::string> out;
   out.reserve(slots_.size());
-  for (const auto& s : slots_) out.push_back(s.key);
+  for (SlotId id = 0; id < slots_.size(); ++id) out.emplace_back(key(id));
   return out;
 }
 

@@ -6,6 +6,12 @@ namespace libero {
 
 const Value PortBinding::kNoValue;
 
+void throwUnsetInput(const TickContext& ctx, const PortBinding& binding) {
+  throw PortError("input port '" + std::string(binding.name()) + "' reads blackboard entry '" +
+                  std::string(ctx.blackboard->schema().key(binding.slot)) +
+                  "', which was never written");
+}
+
 NodeConfig::NodeConfig(const NodeInfo& info, const NodeManifest& manifest,
                        std::span<const PortBinding> ports, const ParamTable& params,
                        std::vector<std::unique_ptr<Behavior>> children)
@@ -17,7 +23,7 @@ NodeConfig::NodeConfig(const NodeInfo& info, const NodeManifest& manifest,
 
 const PortBinding* NodeConfig::binding(std::string_view port) const {
   for (const auto& b : ports_)
-    if (b.name == port) return &b;
+    if (b.name() == port) return &b;
   return nullptr;
 }
 
@@ -26,10 +32,10 @@ const PortBinding& NodeConfig::require(const std::string& port, ValueType type) 
   if (!b)
     throw std::logic_error(std::string(info_.id) + " asks for port '" + port +
                            "' that its manifest does not declare");
-  if (b->type != type && b->type != ValueType::Any)
+  if (b->type() != type && b->type() != ValueType::Any)
     throw std::logic_error(std::string(info_.id) + " reads port '" + port + "' as " +
                            std::string(toString(type)) + " but declares it as " +
-                           std::string(toString(b->type)));
+                           std::string(toString(b->type())));
   return *b;
 }
 

@@ -38,8 +38,8 @@ Option::Option(const OptionSpec& spec, std::vector<std::unique_ptr<Behavior>> ch
       arguments_(spec.arguments.size()),
       copied_(spec.arguments.size()),
       state_(spec.initial) {
-  children_ = std::move(children);
-  for (const auto& c : children_) sticky_.push_back(isSticky(*c));
+  setChildren(std::move(children));
+  for (const auto& c : Behavior::children()) sticky_.push_back(isSticky(*c));
 }
 
 Status Option::tickFromSelect(TickContext& ctx) {

@@ -6,9 +6,9 @@ namespace libero {
 
 SelectOption::SelectOption(const NodeInfo& info, std::vector<std::unique_ptr<Behavior>> options)
     : Behavior(info) {
-  children_ = std::move(options);
+  setChildren(std::move(options));
   // The compiler admits only state-machine references here, so every child is an Option.
-  for (auto& c : children_) options_.push_back(static_cast<Option*>(c.get()));
+  for (const auto& c : children()) options_.push_back(static_cast<Option*>(c.get()));
 }
 
 // Returns what the last option called returned: the accepting option's status, or RUNNING

@@ -68,9 +68,7 @@ std::span<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const No
   for (std::size_t k = 0; k < nPorts; ++k) {
     const PortSpec& port = manifest.ports[k];
     PortBinding& b = *new (bindings + bound++) PortBinding();
-    b.name = port.name;
-    b.direction = port.direction;
-    b.type = port.type;
+    b.spec = &port;
     const AttributeDef* attr = attributeFor[k];
     // References, not copies: this runs for every port of every node.
     const std::string* textPtr = nullptr;

@@ -59,7 +59,7 @@ int declareParam(lua_State* L) {
 const PortBinding* findPort(lua_State* L, const char* name) {
   const LuaSkillModule& m = moduleOf(L);
   for (const PortBinding& b : *m.current.ports)
-    if (b.name == name) return &b;
+    if (b.name() == name) return &b;
   return nullptr;
 }
 
@@ -67,7 +67,8 @@ int input(lua_State* L) {
   const char* name = luaL_checkstring(L, 1);
   TickContext& ctx = contextOf(L);
   const PortBinding* b = findPort(L, name);
-  if (!b || b->direction == PortDirection::Output) return luaL_error(L, "no input port '%s'", name);
+  if (!b || b->direction() == PortDirection::Output)
+    return luaL_error(L, "no input port '%s'", name);
   if (b->slot == kNoSlot) {
     pushValue(L, b->literal());
   } else {
@@ -83,7 +84,8 @@ int output(lua_State* L) {
   luaL_checkany(L, 2);
   TickContext& ctx = contextOf(L);
   const PortBinding* b = findPort(L, name);
-  if (!b || b->direction == PortDirection::Input) return luaL_error(L, "no output port '%s'", name);
+  if (!b || b->direction() == PortDirection::Input)
+    return luaL_error(L, "no output port '%s'", name);
   if (b->slot == kNoSlot) return 0;
   bool failed = false;
   {

@@ -47,7 +47,9 @@ class PreconditionNode final : public Behavior {
   PreconditionNode(const NodeInfo& info, const Expression* const* cond, Status otherwise,
                    std::unique_ptr<Behavior> child)
       : Behavior(info), cond_(cond), otherwise_(otherwise) {
-    children_.push_back(std::move(child));
+    std::vector<std::unique_ptr<Behavior>> children;
+    children.push_back(std::move(child));
+    setChildren(std::move(children));
   }
   bool adoptState(Behavior& previous) override {
     auto* old = dynamic_cast<PreconditionNode*>(&previous);

@@ -30,7 +30,7 @@ class MockSkill final : public Behavior {
     ++spec_->instances;
     for (const auto& [name, slot] : spec_->portSlots)
       for (std::size_t i = 0; i < ports_.size(); ++i)
-        if (ports_[i].name == name) exposed_.push_back({i, slot});
+        if (ports_[i].name() == name) exposed_.push_back({i, slot});
   }
 
  protected:
@@ -118,7 +118,7 @@ class MockSkill final : public Behavior {
     call.path = info().path;
     for (const auto& b : ports_) {
       const Value& v = b.slot == kNoSlot ? b.literal() : ctx.bb().value(b.slot);
-      call.inputs[std::string(b.name)] =
+      call.inputs[std::string(b.name())] =
           std::holds_alternative<std::monostate>(v) ? std::string("(unset)") : formatValue(v);
     }
     spec_->log->push_back(std::move(call));

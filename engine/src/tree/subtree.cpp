@@ -9,7 +9,9 @@ namespace {
 class SubTreeNode final : public Behavior {
  public:
   SubTreeNode(const NodeInfo& info, std::unique_ptr<Behavior> root) : Behavior(info) {
-    children_.push_back(std::move(root));
+    std::vector<std::unique_ptr<Behavior>> children;
+    children.push_back(std::move(root));
+    setChildren(std::move(children));
   }
 
  private:

@@ -14,7 +14,7 @@ namespace libero {
 class TreeNode : public Behavior {
  public:
   explicit TreeNode(NodeConfig& config) : Behavior(config.info()) {
-    children_ = std::move(config.children());
+    setChildren(std::move(config.children()));
   }
 
  protected:

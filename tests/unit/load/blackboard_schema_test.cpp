@@ -21,7 +21,7 @@ TEST_CASE("A key keeps its slot as the schema grows past many rehashes", "[load]
     REQUIRE(schema.find(key) == ids[static_cast<std::size_t>(i)]);
     REQUIRE(schema.declare(key, ValueType::Double, Scope::Subtree) ==
             ids[static_cast<std::size_t>(i)]);
-    REQUIRE(schema.info(ids[static_cast<std::size_t>(i)]).key == key);
+    REQUIRE(schema.key(ids[static_cast<std::size_t>(i)]) == key);
   }
   CHECK(schema.size() == 20000);
   CHECK(schema.find("Main/Sequence#20000/in") == kNoSlot);

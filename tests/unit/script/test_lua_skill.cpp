@@ -25,8 +25,9 @@ struct SkillRig {
   std::string id, path;  // info's views point into them, as into a program's arena
   NodeInfo info;
   std::vector<PortBinding> ports;
-  // What the bindings view, as a program's manifest and arena hold them (deques keep addresses).
-  std::deque<std::string> portNames;
+  // What the bindings point to, as a program's manifest and arena hold them (deques keep
+  // addresses).
+  std::deque<PortSpec> portSpecs;
   std::deque<Value> literals;
   std::unique_ptr<Behavior> node;
 
@@ -35,11 +36,12 @@ struct SkillRig {
     REQUIRE(diag.empty());
   }
   void bind(const std::string& port, PortDirection dir, ValueType type, const std::string& key) {
-    ports.push_back({portNames.emplace_back(port), dir, type, w.slot(key, type), nullptr});
+    ports.push_back(
+        {&portSpecs.emplace_back(PortSpec{port, dir, type, {}, {}}), nullptr, w.slot(key, type)});
   }
   void literal(const std::string& port, ValueType type, Value v) {
-    ports.push_back({portNames.emplace_back(port), PortDirection::Input, type, kNoSlot,
-                     &literals.emplace_back(std::move(v))});
+    ports.push_back({&portSpecs.emplace_back(PortSpec{port, PortDirection::Input, type, {}, {}}),
+                     &literals.emplace_back(std::move(v)), kNoSlot});
   }
   Behavior& make(const std::string& id) {
     const NodeKind* kind = registry.find(id);

@@ -154,8 +154,8 @@ TEST_CASE("Parallel: an unwritten threshold entry fails the node", "[tree][paral
   libero::test::ErrorLog log;
   f.ctx.trace = &log;
   CHECK(f.tick() == Status::Failure);
-  CHECK_THAT(log.text, Catch::Contains("input port 'success_count' of Main/Parallel reads a "
-                                       "blackboard entry that was never written"));
+  CHECK_THAT(log.text, Catch::Contains("Main/Parallel: input port 'success_count' reads "
+                                       "blackboard entry 'need', which was never written"));
 }
 
 TEST_CASE("Parallel: a halt clears the completed set and halts running children",

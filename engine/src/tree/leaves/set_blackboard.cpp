@@ -68,7 +68,7 @@ class SetBlackboard final : public TreeNode {
         if (!v)
           return abort(ctx, "SetBlackboard: '" + text_ + "' is not a valid " +
                                 std::string(toString(type)) + " for entry '" +
-                                bb.schema().info(target_).key + "'");
+                                std::string(bb.schema().key(target_)) + "'");
         literal_ = std::move(*v);
         literalType_ = type;
       }
@@ -84,9 +84,9 @@ class SetBlackboard final : public TreeNode {
     auto converted = convertTo(v, type);
     if (!converted)
       return abort(ctx, "SetBlackboard: the " + std::string(toString(typeOf(v))) + " value of '" +
-                            bb.schema().info(source_).key + "' does not convert to the " +
+                            std::string(bb.schema().key(source_)) + "' does not convert to the " +
                             std::string(toString(type)) + " entry '" +
-                            bb.schema().info(target_).key + "'");
+                            std::string(bb.schema().key(target_)) + "'");
     bb.setValue(target_, *converted);
     return Status::Success;
   }
