@@ -23,23 +23,22 @@ namespace {
 class ChangeLog final : public TraceSink {
  public:
   void status(const NodeInfo& node, Status from, Status to) override {
-    lines.push_back("    " + std::string(node.path) + ": " + std::string(toString(from)) + " -> " +
+    lines.push_back("    " + node.path() + ": " + std::string(toString(from)) + " -> " +
                     std::string(toString(to)));
   }
   void transition(const NodeInfo& option, std::string_view from, std::string_view to,
                   std::string_view reason) override {
-    lines.push_back("    " + std::string(option.path) + ": state " + std::string(from) + " -> " +
+    lines.push_back("    " + option.path() + ": state " + std::string(from) + " -> " +
                     std::string(to) + (reason.empty() ? "" : "  (" + std::string(reason) + ")"));
   }
   void intention(const NodeInfo& arb, std::string_view from, std::string_view to,
                  std::string_view reason) override {
-    lines.push_back("    " + std::string(arb.path) + ": intention " +
-                    std::string(from.empty() ? "-" : from) + " -> " +
-                    std::string(to.empty() ? "-" : to) +
+    lines.push_back("    " + arb.path() + ": intention " + std::string(from.empty() ? "-" : from) +
+                    " -> " + std::string(to.empty() ? "-" : to) +
                     (reason.empty() ? "" : "  (" + std::string(reason) + ")"));
   }
   void error(const NodeInfo* node, std::string_view message) override {
-    lines.push_back("    error " + (node ? std::string(node->path) + ": " : std::string()) +
+    lines.push_back("    error " + (node ? node->path() + ": " : std::string()) +
                     std::string(message));
   }
   std::vector<std::string> lines;
@@ -56,7 +55,7 @@ std::string activePaths(const Behavior& root) {
     for (const auto& c : b->children())
       if (c->status() == Status::Running) runningChild = true;
     if (b->status() == Status::Running && !runningChild) {
-      out.append(out.empty() ? "" : ", ").append(b->info().path);
+      out.append(out.empty() ? "" : ", ").append(b->info().path());
     }
     for (auto it = b->children().rbegin(); it != b->children().rend(); ++it)
       stack.push_back(it->get());

@@ -24,11 +24,20 @@ class Expression;
 struct NodeInfo {
   std::string_view id;    // the node kind ("Sequence", "ApproachBall", a tree or option ID)
   std::string_view name;  // the instance name (defaults to the id)
-  // Stable path from the program's root, e.g. "Striker/Attack/ApproachBall".
-  std::string_view path;
+  // The path is not stored whole (its characters were a sixth of a big program): it is the
+  // parent's path, '/', the segment, and `#ordinal` when the ordinal is not 0. The segment is
+  // usually the name; under a state machine's state it has more parts ("state/Action").
+  std::string_view segment;
+  const NodeInfo* parent = nullptr;  // the node whose path this one extends; null: the root
   SourceLocation where;
   std::uint64_t fingerprint = 0;  // hash of this node's own definition (not its children)
   std::uint32_t index = 0;        // position in the program's node table (pre-order)
+  std::uint32_t ordinal = 0;      // k when k-1 earlier siblings share the name; 0: unique
+
+  // Stable path from the program's root, e.g. "Striker/Attack/ApproachBall" or
+  // "Main/Sequence/Kick#2". Made on each call: for reports, matching and tests, not for ticks.
+  std::string path() const;
+  void appendPath(std::string& out) const;
 };
 
 // The BehaviorTree.CPP-style pre/post-condition scripts of one node; absent ones are null.

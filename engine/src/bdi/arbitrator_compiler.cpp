@@ -120,7 +120,7 @@ const NodeSpec* ArbitratorCompiler::compile(const NodeDef& def, const NodeDef& c
   spec->options.reserve(count);  // the builder keeps pointers into the options (script slots)
   std::map<std::string, SourceLocation> names;
   for (const auto& c : def.children)
-    if (c.tag == "Option") compileOption(c, *spec, names);
+    if (c.tag == "Option") compileOption(c, *spec, path, names);
   return ok_ ? spec : nullptr;
 }
 

@@ -20,7 +20,7 @@ class ArbitratorCompiler {
                           const std::string& path, bool isInline);
 
  private:
-  void compileOption(const NodeDef& def, ArbitratorSpec& spec,
+  void compileOption(const NodeDef& def, ArbitratorSpec& spec, const std::string& arbitratorPath,
                      std::map<std::string, SourceLocation>& names);
   const NodeSpec* compileBody(const NodeDef& body, const std::string& optionName,
                               const std::string& path);

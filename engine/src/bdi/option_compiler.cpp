@@ -107,6 +107,7 @@ const NodeSpec* ArbitratorCompiler::compileBody(const NodeDef& body, const std::
 }
 
 void ArbitratorCompiler::compileOption(const NodeDef& def, ArbitratorSpec& spec,
+                                       const std::string& arbitratorPath,
                                        std::map<std::string, SourceLocation>& names) {
   const std::string policy(toString(spec.policy));
   for (const auto& a : def.attributes) {
@@ -164,7 +165,7 @@ void ArbitratorCompiler::compileOption(const NodeDef& def, ArbitratorSpec& spec,
     return;
   }
 
-  const std::string path = std::string(spec.info.path) + "/" + name;
+  const std::string path = arbitratorPath + "/" + name;
   ArbitratorOptionSpec& o = spec.options.emplace_back();
   o.name = name;
   o.where = def.where;

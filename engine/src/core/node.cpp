@@ -6,6 +6,24 @@ namespace libero {
 
 const Value PortBinding::kNoValue;
 
+void NodeInfo::appendPath(std::string& out) const {
+  if (parent) {
+    parent->appendPath(out);
+    out += '/';
+  }
+  out += segment;
+  if (ordinal) {
+    out += '#';
+    out += std::to_string(ordinal);
+  }
+}
+
+std::string NodeInfo::path() const {
+  std::string out;
+  appendPath(out);
+  return out;
+}
+
 void throwUnsetInput(const TickContext& ctx, const PortBinding& binding) {
   throw PortError("input port '" + std::string(binding.name()) + "' reads blackboard entry '" +
                   std::string(ctx.blackboard->schema().key(binding.slot)) +

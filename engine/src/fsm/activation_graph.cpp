@@ -20,7 +20,7 @@ void collect(const Behavior& b, std::uint64_t cycle, int depth, const Blackboard
   if (o && o->lastCalledCycle() == cycle) {
     ActivationEntry e;
     e.option = o->info().id;
-    e.path = o->info().path;
+    e.path = o->info().path();
     e.depth = depth + 1;
     e.state = o->state().name;
     e.optionTime = o->optionTime();

@@ -81,24 +81,11 @@ Builder::Builder(const Registry& registry, BlackboardSchema& schema, ParamTable&
 
 void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id,
                        std::string_view path) {
-  // The path, then the name and id as views into it where they are its last segment (they
-  // usually are: a path ends with the instance name, which defaults to the id).
-  char* text = static_cast<char*>(data_->arena.allocate(path.size(), 1));
+  // The whole path, for the build only: placePaths makes it a segment below the parent's.
+  char* text = static_cast<char*>(paths_.allocate(path.size(), 1));
   std::copy(path.begin(), path.end(), text);
-  const std::string_view kept(text, path.size());
-  std::string_view last = kept;
-  if (const auto hash = last.rfind('#');
-      hash != std::string_view::npos &&
-      last.find_first_not_of("0123456789", hash + 1) == std::string_view::npos)
-    last = last.substr(0, hash);  // the `#k` of a name shared by siblings
-  auto keep = [&](std::string_view s) -> std::string_view {
-    if (last.ends_with(s)) return last.substr(last.size() - s.size());
-    char* copy = static_cast<char*>(data_->arena.allocate(s.size(), 1));
-    std::copy(s.begin(), s.end(), copy);
-    return {copy, s.size()};
-  };
+  spec.info.segment = {text, path.size()};
   const AttributeDef* name = def.attribute("name");
-  spec.info.path = kept;
   spec.info.name = keep(name ? std::string_view(name->value) : std::string_view(id));
   spec.info.id = spec.info.name == id ? spec.info.name : keep(id);
   spec.info.where = def.where;
@@ -139,6 +126,58 @@ void* Builder::specMemory(std::size_t size, std::size_t align) {
 }
 
 void Builder::adopt(NodeSpec* spec) { data_->specs.push_back(spec); }
+
+std::string_view Builder::keep(std::string_view text) {
+  if (text == lastKept_) return lastKept_;  // siblings often share their kind
+  std::string_view& cached = kept_[std::hash<std::string_view>{}(text) % kept_.size()];
+  if (cached != text) {
+    char* copy = static_cast<char*>(data_->arena.allocate(text.size(), 1));
+    std::copy(text.begin(), text.end(), copy);
+    cached = {copy, text.size()};
+  }
+  return lastKept_ = cached;
+}
+
+void Builder::placePaths() {
+  std::vector<NodeSpec*>& specs = data_->specs;
+  for (NodeSpec* s : specs)
+    for (const NodeSpec* c : s->children)
+      if (!c->info.parent) const_cast<NodeSpec*>(c)->info.parent = &s->info;
+  // Every segment still holds its whole path here: the parent's is the prefix to take off.
+  struct Placed {
+    std::string_view segment;
+    std::uint32_t ordinal = 0;
+    bool below = false;  // the path extends the parent's (the compilers' paths always do)
+  };
+  std::vector<Placed> placed(specs.size());
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const NodeInfo& n = specs[i]->info;
+    Placed& p = placed[i];
+    p.segment = n.segment;
+    if (n.parent) {
+      const std::string_view above = n.parent->segment;
+      p.below = p.segment.size() > above.size() + 1 && p.segment.starts_with(above) &&
+                p.segment[above.size()] == '/';
+      if (p.below) p.segment.remove_prefix(above.size() + 1);
+    }
+    const std::size_t hash = p.segment.rfind('#');
+    if (hash != std::string_view::npos && hash + 1 < p.segment.size() &&
+        p.segment.substr(0, hash) == n.name) {
+      const std::string_view digits = p.segment.substr(hash + 1);
+      const auto [end, ec] = std::from_chars(digits.begin(), digits.end(), p.ordinal);
+      if (ec == std::errc() && end == digits.end() && p.ordinal > 0)
+        p.segment = n.name;
+      else
+        p.ordinal = 0;
+    }
+  }
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    NodeInfo& n = specs[i]->info;
+    if (!placed[i].below) n.parent = nullptr;
+    n.segment = placed[i].segment == n.name ? n.name : keep(placed[i].segment);
+    n.ordinal = placed[i].ordinal;
+  }
+}
 
 const NodeDef* Builder::definition(const std::string& id) const {
   auto it = definitions_.find(id);
@@ -318,7 +357,7 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, std::string_view path) 
                   "declarations of one parameter must agree in type, default, range and unit");
   }
   hooks(def, *spec);
-  const ChildPaths paths(spec->info.path, def.children);
+  const ChildPaths paths(path, def.children);
   spec->children.reserve(def.children.size());
   for (std::size_t i = 0; i < def.children.size(); ++i) {
     if (const NodeSpec* c = compileNode(def.children[i], paths[i])) spec->children.push_back(c);

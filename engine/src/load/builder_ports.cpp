@@ -229,6 +229,7 @@ std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
   data_->root = compileReference(main, *definition(main), main);
   finish();
   if (!diag_.empty() || !data_->root) return nullptr;
+  placePaths();
   // Node table in pre-order of the main behaviour. Both tables are kept at their size: grown by
   // doubling, their spare room was 16 bytes per node of a 10,000-node program.
   data_->specs.shrink_to_fit();

@@ -16,8 +16,8 @@ struct Place {
 };
 
 void index(Behavior& b, Behavior* parent, std::size_t i,
-           std::unordered_map<std::string_view, Place>& out) {
-  out.emplace(b.info().path, Place{&b, parent, i});
+           std::unordered_map<std::string, Place>& out) {
+  out.emplace(b.info().path(), Place{&b, parent, i});
   for (std::size_t k = 0; k < b.children().size(); ++k) index(*b.children()[k], &b, k, out);
 }
 
@@ -37,11 +37,11 @@ struct Move {
 // Top-down, so that a parent's state (an index into its children) is only kept when the parent
 // itself is unchanged; children are matched on their own.
 std::size_t adopt(Behavior& fresh, Behavior* parent, std::size_t i,
-                  const std::unordered_map<std::string_view, Place>& old,
+                  const std::unordered_map<std::string, Place>& old,
                   std::unordered_set<const Behavior*>& taken, std::vector<Move>& moves,
                   const std::vector<std::string>& restart) {
   std::size_t kept = 0;
-  auto it = old.find(fresh.info().path);
+  auto it = old.find(fresh.info().path());
   if (it != old.end() && same(it->second.node->info(), fresh.info(), restart)) {
     Behavior& prev = *it->second.node;
     const bool leaf = fresh.children().empty() && prev.children().empty();
@@ -70,14 +70,14 @@ void haltOrphans(Behavior& b, const std::unordered_set<const Behavior*>& taken, 
 
 std::vector<std::int32_t> planAdoption(const Program& old, const Program& fresh,
                                        const std::vector<std::string>& restartKinds) {
-  std::unordered_map<std::string_view, std::int32_t> byPath;
+  std::unordered_map<std::string, std::int32_t> byPath;
   for (std::size_t k = 0; k < old.nodes().size();
        ++k)  // the index is the node's pre-order position
-    byPath.emplace(old.nodes()[k]->path, static_cast<std::int32_t>(k));
+    byPath.emplace(old.nodes()[k]->path(), static_cast<std::int32_t>(k));
   std::vector<std::int32_t> plan(fresh.nodes().size(), -1);
   for (std::size_t j = 0; j < plan.size(); ++j) {
     const NodeInfo& n = *fresh.nodes()[j];
-    auto it = byPath.find(n.path);
+    auto it = byPath.find(n.path());
     if (it != byPath.end() &&
         same(*old.nodes()[static_cast<std::size_t>(it->second)], n, restartKinds))
       plan[j] = it->second;
@@ -87,7 +87,7 @@ std::vector<std::int32_t> planAdoption(const Program& old, const Program& fresh,
 
 AdoptResult adoptUnchanged(Behavior& oldRoot, Behavior& newRoot, TickContext& ctx,
                            const std::vector<std::string>& restartKinds) {
-  std::unordered_map<std::string_view, Place> old;
+  std::unordered_map<std::string, Place> old;
   index(oldRoot, nullptr, 0, old);
   std::unordered_set<const Behavior*> taken;
   std::vector<Move> moves;

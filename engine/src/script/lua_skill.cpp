@@ -54,7 +54,8 @@ class LuaSkill final : public Skill {
     lua_setfield(L, -2, "outputs");
     lua_pushlstring(L, info().name.data(), info().name.size());
     lua_setfield(L, -2, "name");
-    lua_pushlstring(L, info().path.data(), info().path.size());
+    const std::string path = info().path();
+    lua_pushlstring(L, path.data(), path.size());
     lua_setfield(L, -2, "path");
     selfRef_ = luaL_ref(L, LUA_REGISTRYINDEX);
   }

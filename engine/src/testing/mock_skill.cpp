@@ -115,7 +115,7 @@ class MockSkill final : public Behavior {
     MockCall call;
     call.tick = static_cast<int>(ctx.cycle);
     call.time = ctx.time;
-    call.path = info().path;
+    call.path = info().path();
     for (const auto& b : ports_) {
       const Value& v = b.slot == kNoSlot ? b.literal() : ctx.bb().value(b.slot);
       call.inputs[std::string(b.name())] =
@@ -194,7 +194,7 @@ Registry makeMockRegistry(const Registry& base, const std::vector<std::shared_pt
       NodeFactory inner = k.factory;
       k.factory = [inner, byPath](NodeConfig& c) -> std::unique_ptr<Behavior> {
         for (const auto& m : byPath)
-          if (globMatch(m->pattern, c.info().path)) return std::make_unique<MockSkill>(c, m);
+          if (globMatch(m->pattern, c.info().path())) return std::make_unique<MockSkill>(c, m);
         return inner(c);
       };
     }

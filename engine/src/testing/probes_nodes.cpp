@@ -19,7 +19,7 @@ namespace {
 std::set<std::uint32_t> matchNodes(const Program& program, const std::string& pattern) {
   std::set<std::uint32_t> out;
   for (const NodeInfo* n : program.nodes()) {
-    const std::string_view p = n->path;
+    const std::string p = n->path();
     bool hit = hasWildcard(pattern)
                    ? globMatch(pattern, p)
                    : p == pattern || (p.size() > pattern.size() && p.ends_with(pattern) &&
@@ -32,12 +32,12 @@ std::set<std::uint32_t> matchNodes(const Program& program, const std::string& pa
 std::string nodeHint(const Program& program, const std::string& pattern) {
   std::vector<std::string> names;
   for (const NodeInfo* n : program.nodes())
-    names.emplace_back(n->name), names.emplace_back(n->path);
+    names.emplace_back(n->name), names.emplace_back(n->path());
   std::string leaf = pattern.substr(
       pattern.find_last_of("/*") == std::string::npos ? 0 : pattern.find_last_of("/*") + 1);
   std::string hint = didYouMean(leaf.empty() ? pattern : leaf, names);
   if (hint.empty() && !program.nodes().empty())
-    hint = "node paths look like '" + std::string(program.nodes().back()->path) + "'";
+    hint = "node paths look like '" + program.nodes().back()->path() + "'";
   return hint;
 }
 
@@ -92,7 +92,7 @@ std::set<std::uint32_t> findKind(const Behavior& instance, Kind kind, const std:
     if (!kind(b)) return;
     const NodeInfo& i = b.info();
     if (i.id == name || i.name == name ||
-        (hasWildcard(name) ? globMatch(name, i.path) : i.path == name))
+        (hasWildcard(name) ? globMatch(name, i.path()) : i.path() == name))
       out.insert(i.index);
   });
   return out;

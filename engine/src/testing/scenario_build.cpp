@@ -162,7 +162,7 @@ void checkMocksReplaceNodes(const ScenarioData& d, Diagnostics& diag) {
                  didYouMean(m->skill, skills));
     } else if (m->instances == 0) {
       diag.error(m->where, "no skill's node path matches '" + m->pattern + "'",
-                 "node paths look like '" + std::string(d.program->nodes().back()->path) + "'");
+                 "node paths look like '" + d.program->nodes().back()->path() + "'");
     }
     m->instances = 0;
   }

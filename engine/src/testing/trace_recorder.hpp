@@ -22,17 +22,16 @@ class TraceRecorder final : public TraceSink {
   void status(const NodeInfo& node, Status from, Status to) override {
     if (to == Status::Running || isCompleted(to))
       if (node.index < reached_.size()) reached_[node.index] = true;
-    push(std::string(node.path) + ": " + std::string(toString(from)) + " -> " +
-         std::string(toString(to)));
+    push(node.path() + ": " + std::string(toString(from)) + " -> " + std::string(toString(to)));
   }
   void transition(const NodeInfo& option, std::string_view from, std::string_view to,
                   std::string_view reason) override {
-    push(std::string(option.path) + ": state " + std::string(from.empty() ? "-" : from) + " -> " +
+    push(option.path() + ": state " + std::string(from.empty() ? "-" : from) + " -> " +
          std::string(to) + (reason.empty() ? "" : "  (" + std::string(reason) + ")"));
   }
   void intention(const NodeInfo& arb, std::string_view from, std::string_view to,
                  std::string_view reason) override {
-    push(std::string(arb.path) + ": intention " + std::string(from.empty() ? "-" : from) + " -> " +
+    push(arb.path() + ": intention " + std::string(from.empty() ? "-" : from) + " -> " +
          std::string(to.empty() ? "-" : to) +
          (reason.empty() ? "" : "  (" + std::string(reason) + ")"));
   }
@@ -42,7 +41,7 @@ class TraceRecorder final : public TraceSink {
   }
   void flag(std::string_view, bool) override {}  // evaluated every tick: too chatty to keep
   void error(const NodeInfo* node, std::string_view message) override {
-    push("error " + (node ? std::string(node->path) + ": " : std::string()) + std::string(message));
+    push("error " + (node ? node->path() + ": " : std::string()) + std::string(message));
   }
 
   std::vector<std::string> recent() const { return {events_.begin(), events_.end()}; }

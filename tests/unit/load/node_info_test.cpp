@@ -1,5 +1,5 @@
 // NodeInfo: the id, name and path of every node, as the builder keeps them in the program's
-// arena (the name and id as views into the path where they are its last segment).
+// arena (the path as a parent, a segment and an ordinal).
 #include <catch2/catch.hpp>
 
 #include "support/fixtures.hpp"
@@ -40,6 +40,32 @@ TEST_CASE("Every node keeps its id, name and path, whether or not the path ends 
     INFO("node " << i);
     CHECK(nodes[i]->id == expected[i].id);
     CHECK(nodes[i]->name == expected[i].name);
-    CHECK(nodes[i]->path == expected[i].path);
+    CHECK(nodes[i]->path() == expected[i].path);
   }
+}
+
+TEST_CASE("A path is kept as the parent's, a segment and an ordinal", "[load][builder]") {
+  Fixture f;
+  REQUIRE(
+      f.load("<root><BehaviorTree ID=\"Main\">\n"
+             "  <Sequence name=\"top\"><Act/><Act/><Act name=\"x#2\"/></Sequence>\n"
+             "</BehaviorTree></root>"));
+  const auto& nodes = f.program->nodes();
+  REQUIRE(nodes.size() == 5);
+  CHECK(nodes[0]->parent == nullptr);
+  CHECK(nodes[1]->parent == nodes[0]);
+  CHECK(nodes[1]->segment == "top");
+  CHECK(nodes[1]->ordinal == 0);
+  for (std::size_t i : {2, 3}) {
+    INFO("node " << i);
+    CHECK(nodes[i]->parent == nodes[1]);
+    CHECK(nodes[i]->segment == "Act");
+    CHECK(nodes[i]->ordinal == i - 1);
+    // The segment is a view of the name: no characters of its own.
+    CHECK(nodes[i]->segment.data() == nodes[i]->name.data());
+  }
+  // A name that looks like an ordinal is a name.
+  CHECK(nodes[4]->segment == "x#2");
+  CHECK(nodes[4]->ordinal == 0);
+  CHECK(nodes[4]->path() == "Main/top/x#2");
 }

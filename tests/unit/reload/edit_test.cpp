@@ -50,7 +50,7 @@ struct Node {
 std::vector<Node> nodes(Agent& agent) {
   std::vector<Node> out;
   forEachNode(*agent.root(), [&](const Behavior& b, int) {
-    out.push_back({&b, std::string(b.info().path), b.status()});
+    out.push_back({&b, b.info().path(), b.status()});
   });
   return out;
 }
@@ -133,7 +133,7 @@ TEST_CASE("reload: an edit makes only the fresh subtrees it puts in, not the who
   prepared.lineage = editedLineage(*plan, program, *agent.lineage());
   CHECK(agent.reloadProgram(next, {}, &prepared) == 2 + 30 * 5);  // every node but E kept
   CHECK(made == 1);  // the prepared edit was applied: no instance made at the swap
-  CHECK(agent.root()->children().front()->children().back()->info().path == "M/top/E");
+  CHECK(agent.root()->children().front()->children().back()->info().path() == "M/top/E");
 }
 
 TEST_CASE("reload: an edited running node restarts; its onHalted runs", "[reload]") {

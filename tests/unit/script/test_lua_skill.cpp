@@ -52,7 +52,7 @@ struct SkillRig {
     info.id = this->id;
     info.name = this->id;
     path = "Main/" + id;
-    info.path = path;
+    info.segment = path;
     NodeConfig config(info, kind->manifest, ports, w.table, {});
     node = kind->factory(config);
     return *node;

@@ -31,7 +31,7 @@ inline bool scriptsAvailable() {
 struct ErrorLog : TraceSink {
   std::string text;
   void error(const NodeInfo* node, std::string_view message) override {
-    text += (node ? std::string(node->path) + ": " : std::string()) + std::string(message) + "\n";
+    text += (node ? node->path() + ": " : std::string()) + std::string(message) + "\n";
   }
 };
 

@@ -35,7 +35,7 @@ inline Vec2 toRobotFrame(const Pose2& self, const Vec2& fieldPoint) {
 // base classes turn it into FAILURE plus an error report). Only the error path allocates.
 inline const WorldModel& requireWorld(const TickContext& ctx, const NodeInfo& node) {
   if (ctx.world == nullptr)
-    throw std::runtime_error("no world model: " + std::string(node.path) +
+    throw std::runtime_error("no world model: " + node.path() +
                              " reads TickContext::world, which is null (run it on a platform, "
                              "or set ctx.world in a test)");
   return *ctx.world;
