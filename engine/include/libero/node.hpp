@@ -28,7 +28,9 @@ struct NodeInfo {
   // parent's path, '/', the segment, and `#ordinal` when the ordinal is not 0. The segment is
   // usually the name; under a state machine's state it has more parts ("state/Action").
   std::string_view segment;
-  const NodeInfo* parent = nullptr;  // the node whose path this one extends; null: the root
+  // The node whose path this one extends; null for the root, and for a node whose compiler
+  // gave it a path of its own (the segment is then the whole path).
+  const NodeInfo* parent = nullptr;
   SourceLocation where;
   std::uint64_t fingerprint = 0;  // hash of this node's own definition (not its children)
   std::uint32_t index = 0;        // position in the program's node table (pre-order)

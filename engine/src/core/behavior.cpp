@@ -20,8 +20,9 @@ void reportError(TickContext& ctx, const NodeInfo* node, const std::string& mess
   if (ctx.trace) {
     ctx.trace->error(node, message);
   } else {
-    std::fprintf(stderr, "libero: %s%s%s\n", node ? node->where.str().c_str() : "",
-                 node ? ": " : "", message.c_str());
+    // Where the node is written and where it is in the program, as a trace line has it.
+    const std::string at = node ? node->where.str() + ": " + node->path() + ": " : std::string();
+    std::fprintf(stderr, "libero: %s%s\n", at.c_str(), message.c_str());
   }
 }
 

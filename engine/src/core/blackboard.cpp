@@ -1,5 +1,6 @@
 #include <libero/blackboard.hpp>
 
+#include <cassert>
 #include <stdexcept>
 
 namespace libero {
@@ -105,7 +106,9 @@ void BlackboardSchema::extend(const BlackboardSchema& grown, const std::vector<S
   }
   const std::size_t known = slots_.size();
   for (std::size_t i = known; i < grown.slots_.size(); ++i) slots_.push_back(grown.slots_[i]);
-  keys_.append(grown.keys_, keys_.size());  // a copy of this schema: these keys are its prefix
+  // `grown` is a copy of this schema that only grew: this schema's keys are its text's prefix.
+  assert(grown.keys_.compare(0, keys_.size(), keys_) == 0);
+  keys_.append(grown.keys_, keys_.size());
   if (grown.index_.size() > index_.size()) {
     index_ = grown.index_;  // the same keys with the same ids: its table is valid here
     return;

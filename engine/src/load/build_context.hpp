@@ -53,8 +53,8 @@ class BuildContext {
   // The top-level definition with this ID, or null.
   virtual const NodeDef* definition(const std::string& id) const = 0;
 
-  // A spec owned by the program being built; fills NodeInfo (id, name, path, location,
-  // fingerprint, index) from the element; the path is copied into the program.
+  // A spec owned by the program being built; fills NodeInfo (id, name, location, fingerprint)
+  // from the element; the path becomes the node's parent and segment when the build ends.
   template <class S>
   S* makeSpec(const NodeDef& def, const std::string& id, std::string_view path) {
     S* spec = new (specMemory(sizeof(S), alignof(S))) S();

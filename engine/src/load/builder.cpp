@@ -162,10 +162,11 @@ void Builder::placePaths() {
     }
     const std::size_t hash = p.segment.rfind('#');
     if (hash != std::string_view::npos && hash + 1 < p.segment.size() &&
-        p.segment.substr(0, hash) == n.name) {
+        p.segment[hash + 1] != '0' && p.segment.substr(0, hash) == n.name) {
       const std::string_view digits = p.segment.substr(hash + 1);
-      const auto [end, ec] = std::from_chars(digits.begin(), digits.end(), p.ordinal);
-      if (ec == std::errc() && end == digits.end() && p.ordinal > 0)
+      const char* end = digits.data() + digits.size();
+      const auto [stop, ec] = std::from_chars(digits.data(), end, p.ordinal);
+      if (ec == std::errc() && stop == end)
         p.segment = n.name;
       else
         p.ordinal = 0;
