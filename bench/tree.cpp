@@ -209,10 +209,16 @@ void BM_BuildProgram(benchmark::State& state) {
   ParamTable params;
   HeapDelta heap;
   auto program = buildProgram(registry(), schema, params, docs, "", diag);
+  const std::size_t programBytes = heap.live();
   state.counters["program_bytes_per_node"] =
-      static_cast<double>(heap.live()) / static_cast<double>(state.range(0));
+      static_cast<double>(programBytes) / static_cast<double>(state.range(0));
   state.counters["allocs_per_node"] =
       static_cast<double>(heap.allocs()) / static_cast<double>(state.range(0));
+  // One robot's blackboard for it (every slot of the schema), on top of the program.
+  HeapDelta board;
+  Blackboard blackboard(schema);
+  state.counters["blackboard_bytes_per_node"] =
+      static_cast<double>(board.live()) / static_cast<double>(state.range(0));
 }
 BENCHMARK(BM_BuildProgram)->Arg(10000)->Unit(benchmark::kMillisecond);
 
