@@ -11,6 +11,8 @@ foreach(part ${parts})
     endif()
   endif()
 endforeach()
+# The blackboard's copies without allocation are checked with the heap counter.
+target_link_libraries(test_load PRIVATE libero_heap_count)
 # The 0-allocation rule of composition is checked with the heap counter.
 if(TARGET test_params)
   target_link_libraries(test_params PRIVATE libero_heap_count)

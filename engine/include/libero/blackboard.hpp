@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <tuple>
+#include <type_traits>
 #include <vector>
 
 namespace libero {
@@ -74,45 +76,133 @@ class BlackboardSchema {
   std::vector<std::uint32_t> index_;
 };
 
-// One robot's blackboard: a flat array of values indexed by SlotId, with a write counter per
-// slot (for SkipUnlessUpdated-style nodes and traces). Reads and writes do no allocation once a
-// string slot has reached its capacity.
+// One robot's blackboard. A slot's value is kept by its type: a double entry takes 8 bytes, not
+// a 40-byte Value (a big tree has about two slots a node, and Values were a fifth of a robot's
+// memory for it). Each slot has a write counter (for SkipUnlessUpdated-style nodes and traces).
+// Reads and writes do no allocation once a string slot has reached its capacity.
+//
+// The storage of a slot is chosen when the slot first appears (sync): a strongly typed entry gets
+// a cell of its type, a weak (Any) entry a Value. A weak entry that a reload makes strong keeps
+// its Value, which takes the new type as well.
 class Blackboard {
  public:
   explicit Blackboard(const BlackboardSchema& schema);
 
-  // Grows the value array after the schema gained slots (between ticks only).
+  // Adds storage for the slots the schema gained (between ticks only); cheap when it gained none.
   void sync();
   // Resets every slot of the given scope to its initial value (a role swap resets Role and
   // Subtree).
   void resetScope(Scope scope);
 
   const BlackboardSchema& schema() const { return *schema_; }
-  const Value& value(SlotId id) const { return values_[id]; }
-  bool has(SlotId id) const { return !std::holds_alternative<std::monostate>(values_[id]); }
+  bool has(SlotId id) const {
+    const std::uint32_t a = at_[id];
+    return typeBits(a) == 0 ? !std::holds_alternative<std::monostate>(anys_[index(a)])
+                            : (a & kSet) != 0;
+  }
+  // The type of the value the entry holds (Any when it holds none).
+  ValueType typeAt(SlotId id) const;
+  // A copy of the value (a string is copied): for reports, probes and tests.
+  Value value(SlotId id) const;
+  // The value into `out`, reusing the capacity of a string `out` already holds (no allocation in
+  // a tick); `out` is emptied when the entry holds none.
+  void read(SlotId id, Value& out) const;
+  // Whether the entry holds a value equal to `v` (an empty entry equals an empty Value).
+  bool holds(SlotId id, const Value& v) const;
   std::uint32_t writeCount(SlotId id) const { return writes_[id]; }
+  // Calls f with a const reference to the entry's value (std::monostate when it holds none), as
+  // std::visit does with a Value; no copy is made.
+  template <class F>
+  decltype(auto) visit(SlotId id, F&& f) const;
 
+  // The value when the entry holds a T, else null.
   template <class T>
   const T* get(SlotId id) const {
-    return std::get_if<T>(&values_[id]);
+    const std::uint32_t a = at_[id];
+    if ((a >> kTypeShift) == (kSet >> kTypeShift | tagOf<T>())) return &cells<T>()[index(a)].v;
+    if (typeBits(a) == 0) return std::get_if<T>(&anys_[index(a)]);
+    return nullptr;
   }
 
+  // Writes a T. A strongly typed entry takes only its own type (the builder checks every port
+  // against it); another type throws std::invalid_argument naming the key.
   template <class T>
   void set(SlotId id, T&& v) {
     using D = std::decay_t<T>;
-    Value& slot = values_[id];
-    if (D* existing = std::get_if<D>(&slot))
-      *existing = std::forward<T>(v);  // reuses capacity
-    else
-      slot = D(std::forward<T>(v));
+    static_assert(tagOf<D>() != 0,
+                  "a blackboard holds bool, std::int64_t, double, std::string, Vec2 or Pose2");
+    std::uint32_t& a = at_[id];
+    if (typeBits(a) == tagOf<D>()) {
+      cells<D>()[index(a)].v = std::forward<T>(v);  // reuses a string's capacity
+      a |= kSet;
+    } else if (typeBits(a) == 0) {
+      Value& slot = anys_[index(a)];
+      if (D* existing = std::get_if<D>(&slot))
+        *existing = std::forward<T>(v);
+      else
+        slot = D(std::forward<T>(v));
+    } else {
+      throwTypeClash(id, static_cast<ValueType>(tagOf<D>()));
+    }
     ++writes_[id];
   }
+  // Writes any value; an empty one empties the entry.
   void setValue(SlotId id, const Value& v);
 
  private:
+  template <class T>
+  struct Cell {
+    T v;  // a struct, so that bool cells are not a std::vector<bool>
+  };
+  // A slot's place: bit 31 set when a typed cell holds a value, bits 28-30 the cell's type (the
+  // Value index of its type; 0: a Value), bits 0-27 the index among the cells of that type.
+  static constexpr std::uint32_t kSet = 1u << 31, kTypeShift = 28, kIndexMask = (1u << 28) - 1;
+  static std::uint32_t typeBits(std::uint32_t a) { return (a >> kTypeShift) & 7; }
+  static std::uint32_t index(std::uint32_t a) { return a & kIndexMask; }
+  template <class T>
+  static constexpr std::uint32_t tagOf() {
+    if constexpr (std::is_same_v<T, bool>) return 1;
+    if constexpr (std::is_same_v<T, std::int64_t>) return 2;
+    if constexpr (std::is_same_v<T, double>) return 3;
+    if constexpr (std::is_same_v<T, std::string>) return 4;
+    if constexpr (std::is_same_v<T, Vec2>) return 5;
+    if constexpr (std::is_same_v<T, Pose2>) return 6;
+    return 0;
+  }
+  template <class T>
+  std::vector<Cell<T>>& cells() {
+    return std::get<std::vector<Cell<T>>>(cells_);
+  }
+  template <class T>
+  const std::vector<Cell<T>>& cells() const {
+    return std::get<std::vector<Cell<T>>>(cells_);
+  }
+  void assign(SlotId id, const Value& v);  // setValue without counting a write
+  [[noreturn]] void throwTypeClash(SlotId id, ValueType written) const;
+
   const BlackboardSchema* schema_;
-  std::vector<Value> values_;
+  std::vector<std::uint32_t> at_;  // per slot
   std::vector<std::uint32_t> writes_;
+  std::tuple<std::vector<Cell<bool>>, std::vector<Cell<std::int64_t>>, std::vector<Cell<double>>,
+             std::vector<Cell<std::string>>, std::vector<Cell<Vec2>>, std::vector<Cell<Pose2>>>
+      cells_;
+  std::vector<Value> anys_;
 };
+
+template <class F>
+inline decltype(auto) Blackboard::visit(SlotId id, F&& f) const {
+  const std::uint32_t a = at_[id];
+  const bool set = (a & kSet) != 0;
+  const std::uint32_t i = index(a);
+  switch (typeBits(a)) {
+    case 1: return set ? f(cells<bool>()[i].v) : f(std::monostate{});
+    case 2: return set ? f(cells<std::int64_t>()[i].v) : f(std::monostate{});
+    case 3: return set ? f(cells<double>()[i].v) : f(std::monostate{});
+    case 4: return set ? f(cells<std::string>()[i].v) : f(std::monostate{});
+    case 5: return set ? f(cells<Vec2>()[i].v) : f(std::monostate{});
+    case 6: return set ? f(cells<Pose2>()[i].v) : f(std::monostate{});
+    default: return std::visit(f, anys_[i]);
+  }
+}
 
 }  // namespace libero

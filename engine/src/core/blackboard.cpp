@@ -1,5 +1,7 @@
 #include <libero/blackboard.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cassert>
 #include <stdexcept>
 
@@ -157,27 +159,120 @@ std::vector<std::string> BlackboardSchema::keys() const {
 
 Blackboard::Blackboard(const BlackboardSchema& schema) : schema_(&schema) { sync(); }
 
+namespace {
+
+// Room for `needed` elements: exactly that many on a blackboard's first sync, so that a big
+// tree's board has no slack; half as many again later (a reload adding a few keys at a time
+// must not copy the whole array at every swap).
+template <class V>
+void makeRoom(V& v, std::size_t needed) {
+  if (needed <= v.capacity()) return;
+  v.reserve(v.empty() ? needed : std::max(needed, v.capacity() + v.capacity() / 2));
+}
+
+}  // namespace
+
 void Blackboard::sync() {
-  std::size_t old = values_.size();
-  values_.resize(schema_->size());
-  writes_.resize(schema_->size(), 0);
-  for (std::size_t i = old; i < values_.size(); ++i)
-    values_[i] = schema_->initial(static_cast<SlotId>(i));
+  const std::size_t old = at_.size(), n = schema_->size();
+  if (old == n) return;
+  std::array<std::size_t, 7> more{};
+  for (std::size_t s = old; s < n; ++s)
+    ++more[static_cast<std::size_t>(schema_->info(static_cast<SlotId>(s)).type)];
+  makeRoom(at_, n);
+  makeRoom(writes_, n);
+  makeRoom(anys_, anys_.size() + more[0]);
+  std::apply([&](auto&... v) { (makeRoom(v, v.size() + more[tagOf<decltype(v[0].v)>()]), ...); },
+             cells_);
+  for (std::size_t s = old; s < n; ++s) {
+    const auto id = static_cast<SlotId>(s);
+    const std::uint32_t type = static_cast<std::uint32_t>(schema_->info(id).type);
+    std::size_t at = 0;
+    auto place = [&](auto& cells) {
+      if (tagOf<decltype(cells[0].v)>() != type) return;
+      at = cells.size();
+      cells.emplace_back();
+    };
+    std::apply([&](auto&... v) { (place(v), ...); }, cells_);
+    if (type == 0) {
+      at = anys_.size();
+      anys_.emplace_back();
+    }
+    assert(at <= kIndexMask);
+    at_.push_back(type << kTypeShift | static_cast<std::uint32_t>(at));
+    writes_.push_back(0);
+    assign(id, schema_->initial(id));
+  }
 }
 
 void Blackboard::resetScope(Scope scope) {
-  for (std::size_t i = 0; i < values_.size(); ++i) {
-    const SlotInfo& s = schema_->info(static_cast<SlotId>(i));
-    if (s.scope == scope) {
-      values_[i] = schema_->initial(static_cast<SlotId>(i));
+  for (std::size_t i = 0; i < at_.size(); ++i) {
+    const auto id = static_cast<SlotId>(i);
+    if (schema_->info(id).scope == scope) {
+      assign(id, schema_->initial(id));
       ++writes_[i];
     }
   }
 }
 
+ValueType Blackboard::typeAt(SlotId id) const {
+  const std::uint32_t a = at_[id];
+  if (typeBits(a) == 0) return typeOf(anys_[index(a)]);
+  return (a & kSet) ? static_cast<ValueType>(typeBits(a)) : ValueType::Any;
+}
+
+Value Blackboard::value(SlotId id) const {
+  return visit(id, [](const auto& v) { return Value(v); });
+}
+
+void Blackboard::read(SlotId id, Value& out) const {
+  visit(id, [&](const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if (T* existing = std::get_if<T>(&out))
+      *existing = v;  // reuses a string's capacity
+    else
+      out = v;
+  });
+}
+
+bool Blackboard::holds(SlotId id, const Value& v) const {
+  return visit(id, [&](const auto& x) {
+    using T = std::decay_t<decltype(x)>;
+    const T* other = std::get_if<T>(&v);
+    return other && *other == x;
+  });
+}
+
+void Blackboard::assign(SlotId id, const Value& v) {
+  std::uint32_t& a = at_[id];
+  if (typeBits(a) == 0) {
+    anys_[index(a)] = v;
+    return;
+  }
+  if (std::holds_alternative<std::monostate>(v)) {
+    a &= ~kSet;
+    return;
+  }
+  std::visit(
+      [&](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (!std::is_same_v<T, std::monostate>) {
+          if (typeBits(a) != tagOf<T>()) throwTypeClash(id, static_cast<ValueType>(tagOf<T>()));
+          cells<T>()[index(a)].v = x;
+          a |= kSet;
+        }
+      },
+      v);
+}
+
 void Blackboard::setValue(SlotId id, const Value& v) {
-  values_[id] = v;
+  assign(id, v);
   ++writes_[id];
+}
+
+void Blackboard::throwTypeClash(SlotId id, ValueType written) const {
+  throw std::invalid_argument("blackboard entry '" + std::string(schema_->key(id)) + "' holds " +
+                              std::string(toString(schema_->info(id).type)) + " values, not " +
+                              std::string(toString(written)));
 }
 
 }  // namespace libero

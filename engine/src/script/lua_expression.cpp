@@ -42,8 +42,16 @@ struct PushJob {
   TickContext* ctx;
 };
 
-const Value& inputValue(const ExprInput& in, const TickContext& ctx) {
-  return in.param ? ctx.params->value(in.id) : ctx.blackboard->value(in.id);
+// The type of an input's value (Any: none yet).
+ValueType inputType(const ExprInput& in, const TickContext& ctx) {
+  return in.param ? typeOf(ctx.params->value(in.id)) : ctx.blackboard->typeAt(in.id);
+}
+
+void pushInput(lua_State* L, const ExprInput& in, const TickContext& ctx) {
+  if (in.param)
+    pushValue(L, ctx.params->value(in.id));
+  else
+    pushEntry(L, *ctx.blackboard, in.id);
 }
 
 // Numbers, booleans and nil are pushed onto the stack space Lua guarantees, which cannot fail.
@@ -55,7 +63,7 @@ int protectedPushAndCall(lua_State* L) {
   lua_settop(L, 0);
   luaL_checkstack(L, static_cast<int>(in.size() + job->spec->outputs.size()) + 2, "too many names");
   lua_rawgeti(L, LUA_REGISTRYINDEX, job->spec->ref);
-  for (const ExprInput& i : in) pushValue(L, inputValue(i, *job->ctx));
+  for (const ExprInput& i : in) pushInput(L, i, *job->ctx);
   lua_call(L, static_cast<int>(in.size()), 1 + static_cast<int>(job->spec->outputs.size()));
   return 1 + static_cast<int>(job->spec->outputs.size());
 }
@@ -68,19 +76,13 @@ int LuaExpression::call(TickContext& ctx) const {
   const int nIn = static_cast<int>(spec_.inputs.size());
   const int nOut = static_cast<int>(spec_.outputs.size());
   bool simple = nIn + nOut + 4 <= LUA_MINSTACK;
-  for (const ExprInput& in : spec_.inputs) simple = simple && inputValue(in, ctx).index() <= 3;
+  // Nil, booleans and numbers (ValueType Any to Double) push without allocating.
+  for (const ExprInput& in : spec_.inputs)
+    simple = simple && inputType(in, ctx) <= ValueType::Double;
   int rc;
   if (simple) {
     lua_rawgeti(L, LUA_REGISTRYINDEX, spec_.ref);
-    for (const ExprInput& in : spec_.inputs) {
-      const Value& v = inputValue(in, ctx);
-      switch (v.index()) {
-        case 0: lua_pushnil(L); break;
-        case 1: lua_pushboolean(L, std::get<bool>(v)); break;
-        case 2: lua_pushinteger(L, static_cast<lua_Integer>(std::get<std::int64_t>(v))); break;
-        default: lua_pushnumber(L, std::get<double>(v)); break;
-      }
-    }
+    for (const ExprInput& in : spec_.inputs) pushInput(L, in, ctx);
     sandbox_.arm();
     rc = lua_pcall(L, nIn, 1 + nOut, 0);
   } else {

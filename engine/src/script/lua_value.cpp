@@ -33,33 +33,33 @@ std::string mismatch(lua_State* L, int idx, ValueType type) {
 
 }  // namespace
 
+namespace {
+
+void push(lua_State* L, std::monostate) { lua_pushnil(L); }
+void push(lua_State* L, bool b) { lua_pushboolean(L, b); }
+void push(lua_State* L, std::int64_t i) { lua_pushinteger(L, static_cast<lua_Integer>(i)); }
+void push(lua_State* L, double d) { lua_pushnumber(L, d); }
+void push(lua_State* L, const std::string& s) { lua_pushlstring(L, s.data(), s.size()); }
+void push(lua_State* L, const Vec2& p) {
+  lua_createtable(L, 0, 2);
+  lua_pushnumber(L, p.x()), lua_setfield(L, -2, "x");
+  lua_pushnumber(L, p.y()), lua_setfield(L, -2, "y");
+}
+void push(lua_State* L, const Pose2& p) {
+  lua_createtable(L, 0, 3);
+  lua_pushnumber(L, p.x), lua_setfield(L, -2, "x");
+  lua_pushnumber(L, p.y), lua_setfield(L, -2, "y");
+  lua_pushnumber(L, p.theta), lua_setfield(L, -2, "theta");
+}
+
+}  // namespace
+
 void pushValue(lua_State* L, const Value& v) {
-  switch (v.index()) {
-    case 0: lua_pushnil(L); break;
-    case 1: lua_pushboolean(L, std::get<bool>(v)); break;
-    case 2: lua_pushinteger(L, static_cast<lua_Integer>(std::get<std::int64_t>(v))); break;
-    case 3: lua_pushnumber(L, std::get<double>(v)); break;
-    case 4: {
-      const std::string& s = std::get<std::string>(v);
-      lua_pushlstring(L, s.data(), s.size());
-      break;
-    }
-    case 5: {
-      const Vec2& p = std::get<Vec2>(v);
-      lua_createtable(L, 0, 2);
-      lua_pushnumber(L, p.x()), lua_setfield(L, -2, "x");
-      lua_pushnumber(L, p.y()), lua_setfield(L, -2, "y");
-      break;
-    }
-    case 6: {
-      const Pose2& p = std::get<Pose2>(v);
-      lua_createtable(L, 0, 3);
-      lua_pushnumber(L, p.x), lua_setfield(L, -2, "x");
-      lua_pushnumber(L, p.y), lua_setfield(L, -2, "y");
-      lua_pushnumber(L, p.theta), lua_setfield(L, -2, "theta");
-      break;
-    }
-  }
+  std::visit([L](const auto& x) { push(L, x); }, v);
+}
+
+void pushEntry(lua_State* L, const Blackboard& bb, SlotId slot) {
+  bb.visit(slot, [L](const auto& x) { push(L, x); });
 }
 
 std::string toValue(lua_State* L, int idx, ValueType type, Value& out) {
@@ -124,7 +124,7 @@ std::string toValue(lua_State* L, int idx, ValueType type, Value& out) {
 
 std::string storeValue(lua_State* L, int idx, Blackboard& bb, SlotId slot, bool skipIfEqual) {
   ValueType type = bb.schema().info(slot).type;
-  if (type == ValueType::Any) type = typeOf(bb.value(slot));  // keeps the type of its first write
+  if (type == ValueType::Any) type = bb.typeAt(slot);  // keeps the type of its first write
   // Fast paths for the scalar types, which must not allocate.
   const int lt = lua_type(L, idx);
   if (type == ValueType::Bool && lt == LUA_TBOOLEAN) {
@@ -142,7 +142,7 @@ std::string storeValue(lua_State* L, int idx, Blackboard& bb, SlotId slot, bool 
   Value v;
   std::string err = toValue(L, idx, type, v);
   if (!err.empty()) return err;
-  if (skipIfEqual && v == bb.value(slot)) return {};
+  if (skipIfEqual && bb.holds(slot, v)) return {};
   std::visit(
       [&](auto&& x) {
         using T = std::decay_t<decltype(x)>;

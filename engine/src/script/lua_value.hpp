@@ -12,6 +12,8 @@ namespace libero::script {
 
 // nil for an unset value; Vec2 and Pose2 become tables {x=, y=, theta=} (these allocate).
 void pushValue(lua_State* L, const Value& v);
+// The same for a blackboard entry, without copying its value.
+void pushEntry(lua_State* L, const Blackboard& bb, SlotId slot);
 
 // Converts the Lua value at idx to what a slot of type `type` holds. Returns an empty string on
 // success, otherwise why not (for example "2.5 has a fraction but the entry is an int").

@@ -88,7 +88,7 @@ class BlackboardProbe final : public Probe {
     }
   }
   bool holds(const Observation& o) const override {
-    const Value& v = o.agent->blackboard().value(slot_);
+    const Value v = o.agent->blackboard().value(slot_);
     if (compare_) {
       if (const auto* d = std::get_if<double>(&v)) return compare_->test(*d);
       if (const auto* n = std::get_if<std::int64_t>(&v))
@@ -103,7 +103,7 @@ class BlackboardProbe final : public Probe {
     return compare_ ? key_ + " " + compare_->str() : key_ + " = " + text_;
   }
   std::string actual(const Observation& o) const override {
-    const Value& v = o.agent->blackboard().value(slot_);
+    const Value v = o.agent->blackboard().value(slot_);
     return key_ + " = " +
            (std::holds_alternative<std::monostate>(v) ? std::string("(never written)")
                                                       : formatValue(v));

@@ -24,10 +24,9 @@ inline std::string doc(const std::string& body, const std::string& main = "M") {
   return "<root BTCPP_format=\"4\" main_tree_to_execute=\"" + main + "\">\n" + body + "\n</root>";
 }
 
-inline const Value& entry(Fixture& f, const std::string& key) {
-  static const Value none;
+inline Value entry(Fixture& f, const std::string& key) {
   SlotId id = f.schema.find(key);
-  return id == kNoSlot ? none : f.blackboard->value(id);
+  return id == kNoSlot ? Value{} : f.blackboard->value(id);
 }
 
 inline double number(Fixture& f, const std::string& key) {

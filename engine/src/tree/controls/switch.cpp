@@ -14,12 +14,10 @@ namespace {
 // A port of any type: a literal or a slot that may not have been written yet.
 struct AnyPort {
   SlotId slot = kNoSlot;
-  Value literal;
-  const Value* get(const TickContext& ctx) const {
-    if (slot == kNoSlot)
-      return std::holds_alternative<std::monostate>(literal) ? nullptr : &literal;
-    const Value& v = ctx.blackboard->value(slot);
-    return std::holds_alternative<std::monostate>(v) ? nullptr : &v;
+  Value value;  // the literal, or the slot's value as last read (a string's capacity is reused)
+  const Value* get(const TickContext& ctx) {
+    if (slot != kNoSlot) ctx.blackboard->read(slot, value);
+    return std::holds_alternative<std::monostate>(value) ? nullptr : &value;
   }
 };
 

@@ -75,7 +75,8 @@ class SetBlackboard final : public TreeNode {
       bb.setValue(target_, literal_);
       return Status::Success;
     }
-    const Value& v = bb.value(source_);
+    bb.read(source_, read_);
+    const Value& v = read_;
     if (std::holds_alternative<std::monostate>(v)) return Status::Failure;  // source never written
     if (type == ValueType::Any || typeOf(v) == type) {
       if (source_ != target_) bb.setValue(target_, v);
@@ -96,6 +97,7 @@ class SetBlackboard final : public TreeNode {
   std::string text_;
   std::optional<ValueType> literalType_;
   Value literal_;
+  Value read_;  // the source's value, read without allocating once a string has its capacity
 };
 
 }  // namespace
