@@ -18,7 +18,7 @@ std::string highLevelState(const Behavior& root) {
       std::string d = b->detail();
       if (!d.empty()) return d;
     }
-    if (depth == 2) atDepth2 = b->info().name;
+    if (depth == 2) atDepth2 = b->info().name();
     const Behavior* next = nullptr;
     for (const auto& c : b->children())
       if (c->status() == Status::Running) {
@@ -38,7 +38,7 @@ std::string activeSkill(const Behavior& root) {
     const Behavior* next = nullptr;
     for (const auto& c : b->children())
       if (c->status() == Status::Running) next = c.get();
-    if (!next && b->status() == Status::Running) name = b->info().name;
+    if (!next && b->status() == Status::Running) name = b->info().name();
     b = next;
   }
   return name;
@@ -66,7 +66,10 @@ void MatchStats::observe(const FieldView& v, double dt) {
   for (const auto& e : v.events) {
     Team& t = teams_[e.team & 1];
     switch (e.kind) {
-      case FieldView::Event::Kind::Goal: ++t.goals; kickPending_ = false; break;
+      case FieldView::Event::Kind::Goal:
+        ++t.goals;
+        kickPending_ = false;
+        break;
       case FieldView::Event::Kind::Fall: ++t.falls; break;
       case FieldView::Event::Kind::Penalty: ++t.penalties; break;
       case FieldView::Event::Kind::BallOut: kickPending_ = false; break;
@@ -80,7 +83,8 @@ void MatchStats::observe(const FieldView& v, double dt) {
         if (std::abs(v.ballVelocity.x()) > 1e-6 && (goalX - v.ball.x()) * v.ballVelocity.x() > 0) {
           double tHit = (goalX - v.ball.x()) / v.ballVelocity.x();
           double yHit = v.ball.y() + v.ballVelocity.y() * tHit;
-          if (std::abs(yHit) < v.goalWidth / 2 + 0.2 && std::abs(goalX - v.ball.x()) < 4.5) ++t.shots;
+          if (std::abs(yHit) < v.goalWidth / 2 + 0.2 && std::abs(goalX - v.ball.x()) < 4.5)
+            ++t.shots;
         }
         break;
       }
@@ -107,7 +111,8 @@ std::string MatchStats::report(const std::string& n0, const std::string& n1) con
     out += line;
   };
   row("goals", teams_[0].goals, teams_[1].goals, "%.0f");
-  row("possession %", total > 0 ? 100 * teams_[0].possession / total : 0, total > 0 ? 100 * teams_[1].possession / total : 0, "%.0f");
+  row("possession %", total > 0 ? 100 * teams_[0].possession / total : 0,
+      total > 0 ? 100 * teams_[1].possession / total : 0, "%.0f");
   row("shots", teams_[0].shots, teams_[1].shots, "%.0f");
   row("kicks", teams_[0].kicks, teams_[1].kicks, "%.0f");
   row("passes", teams_[0].passes, teams_[1].passes, "%.0f");

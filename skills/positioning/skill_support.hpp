@@ -12,7 +12,7 @@ namespace libero::positioning {
 inline bool haveWorld(TickContext& ctx, const NodeInfo& node) {
   if (ctx.world) return true;
   reportError(ctx, &node,
-              std::string(node.id) + " needs the world model (TickContext::world is null)");
+              std::string(node.id()) + " needs the world model (TickContext::world is null)");
   return false;
 }
 

@@ -16,8 +16,8 @@ class ScriptedAction final : public Skill {
 
  private:
   Status next(const char* what) {
-    journal_->events.push_back(std::string(what) + ":" + std::string(info().name));
-    auto& q = journal_->script[std::string(info().name)];
+    journal_->events.push_back(std::string(what) + ":" + std::string(info().name()));
+    auto& q = journal_->script[std::string(info().name())];
     if (q.empty()) return Status::Success;
     Status s = q.front();
     if (q.size() > 1) q.pop_front();
@@ -26,7 +26,7 @@ class ScriptedAction final : public Skill {
   Status onStart(TickContext&) override { return next("start"); }
   Status onRunning(TickContext&) override { return next("run"); }
   void onHalted(TickContext&) override {
-    journal_->events.push_back("halt:" + std::string(info().name));
+    journal_->events.push_back("halt:" + std::string(info().name()));
   }
   Journal* journal_;
 };
@@ -38,8 +38,8 @@ class ScriptedCondition final : public SyncSkill {
 
  private:
   Status evaluate(TickContext&) override {
-    journal_->events.push_back("check:" + std::string(info().name));
-    auto& q = journal_->script[std::string(info().name)];
+    journal_->events.push_back("check:" + std::string(info().name()));
+    auto& q = journal_->script[std::string(info().name())];
     if (q.empty()) return Status::Success;
     Status s = q.front();
     if (q.size() > 1) q.pop_front();

@@ -18,16 +18,22 @@ class Behavior;
 class Expression;
 
 // What a node is in its program: immutable, shared by every robot that runs the program.
-// Its strings are views: their characters live in the program's arena, as the NodeInfo itself
-// (a heap block per node was a fifth of a 10,000-node build's allocations, and three strings
-// were 96 bytes of every node).
+// Its texts live in the program's arena, as the NodeInfo itself (a heap block per node was a
+// fifth of a 10,000-node build's allocations). Each distinct text is kept once, with its view,
+// and a node points to the view: most nodes share their kind's id as their name and their name
+// as their segment, and three views were 48 of a node's 88 bytes.
 struct NodeInfo {
-  std::string_view id;    // the node kind ("Sequence", "ApproachBall", a tree or option ID)
-  std::string_view name;  // the instance name (defaults to the id)
+  static const std::string_view kNoText;
+  const std::string_view* idText = &kNoText;
+  const std::string_view* nameText = &kNoText;
+  const std::string_view* segmentText = &kNoText;
+
+  std::string_view id() const { return *idText; }      // the node kind ("Sequence", a tree ID)
+  std::string_view name() const { return *nameText; }  // the instance name (defaults to the id)
   // The path is not stored whole (its characters were a sixth of a big program): it is the
   // parent's path, '/', the segment, and `#ordinal` when the ordinal is not 0. The segment is
   // usually the name; under a state machine's state it has more parts ("state/Action").
-  std::string_view segment;
+  std::string_view segment() const { return *segmentText; }
   // The node whose path this one extends; null for the root, and for a node whose compiler
   // gave it a path of its own (the segment is then the whole path).
   const NodeInfo* parent = nullptr;
@@ -72,6 +78,7 @@ struct PortBinding {
   // The literal, or an empty Value for a port bound to a slot (or left unbound by an error).
   const Value& literal() const { return literalValue ? *literalValue : kNoValue; }
   static const Value kNoValue;
+  static const PortBinding kUnbound;  // what a default-constructed Input reads: no slot, no literal
 };
 
 // A port read at tick time failed (the entry was never written). The node fails.
@@ -99,30 +106,37 @@ class Input {
  public:
   Input() = default;
   // `binding` is the program's, which outlives every instance of it.
-  Input(const PortBinding& binding, T literal)
-      : literal_(std::move(literal)), binding_(&binding), slot_(binding.slot) {}
+  explicit Input(const PortBinding& binding) : binding_(&binding) {}
   const T& get(const TickContext& ctx) const {
-    if (slot_ == kNoSlot) return literal_;
-    if (const T* v = ctx.blackboard->get<T>(slot_)) return *v;
-    throwUnsetInput(ctx, *binding_);  // bound to a slot: made from a binding
+    const PortBinding& b = *binding_;
+    if (b.slot == kNoSlot) return literal(b);
+    if (const T* v = ctx.blackboard->get<T>(b.slot)) return *v;
+    throwUnsetInput(ctx, b);
   }
   // The value, or fallback when the entry has not been written yet.
   const T& getOr(const TickContext& ctx, const T& fallback) const {
-    if (slot_ == kNoSlot) return literal_;
-    const T* v = ctx.blackboard->get<T>(slot_);
+    const PortBinding& b = *binding_;
+    if (b.slot == kNoSlot) return literal(b);
+    const T* v = ctx.blackboard->get<T>(b.slot);
     return v ? *v : fallback;
   }
   bool available(const TickContext& ctx) const {
-    return slot_ == kNoSlot || ctx.blackboard->has(slot_);
+    return binding_->slot == kNoSlot || ctx.blackboard->has(binding_->slot);
   }
-  SlotId slot() const { return slot_; }
+  SlotId slot() const { return binding_->slot; }
 
  private:
-  // The node and the port's name are the binding's: one pointer instead of a node pointer and
-  // a name view, in every input of every robot's instance.
-  T literal_ = zeroValue<T>();
-  const PortBinding* binding_ = nullptr;
-  SlotId slot_ = kNoSlot;
+  // The literal, converted to the port's type when the program was built; zero when the port
+  // has none (an optional port left out).
+  static const T& literal(const PortBinding& b) {
+    if (b.literalValue)
+      if (const T* v = std::get_if<T>(b.literalValue)) return *v;
+    static const T zero = zeroValue<T>();
+    return zero;
+  }
+  // One pointer: the binding has the slot, the literal and the port's name (for errors). A
+  // copy of the slot and the literal made every input of every robot's instance 24 bytes.
+  const PortBinding* binding_ = &PortBinding::kUnbound;
 };
 
 template <class T>
@@ -167,12 +181,7 @@ class NodeConfig {
   // is a programming error in the node kind and throws std::logic_error.
   template <class T>
   Input<T> input(const std::string& port) const {
-    const PortBinding& b = require(port, valueTypeOf<T>());
-    T literal = zeroValue<T>();
-    if (b.slot == kNoSlot) {
-      if (const T* v = std::get_if<T>(&b.literal())) literal = *v;
-    }
-    return Input<T>(b, literal);
+    return Input<T>(require(port, valueTypeOf<T>()));
   }
   template <class T>
   Output<T> output(const std::string& port) const {
@@ -183,7 +192,7 @@ class NodeConfig {
     ParamId id = params_.find(name);
     if (id == kNoParam)
       throw std::logic_error("parameter '" + name + "' is not declared by " +
-                             std::string(info_.id));
+                             std::string(info_.id()));
     return Param<T>(id);
   }
   std::vector<std::unique_ptr<Behavior>>& children() { return children_; }

@@ -103,12 +103,12 @@ Status Skill::onTick(TickContext& ctx) {
     }
   } catch (const std::exception& e) {
     reportError(ctx, &info(),
-                std::string("skill ") + std::string(info().id) + " failed: " + e.what());
+                std::string("skill ") + std::string(info().id()) + " failed: " + e.what());
     return Status::Failure;
   }
   if (result == Status::Idle) {
     reportError(ctx, &info(),
-                "skill " + std::string(info().id) +
+                "skill " + std::string(info().id()) +
                     " returned IDLE, which is not a result; treated as FAILURE");
     return Status::Failure;
   }
@@ -122,7 +122,7 @@ void Skill::onHalt(TickContext& ctx) {
   } catch (const std::exception& e) {
     reportError(
         ctx, &info(),
-        std::string("skill ") + std::string(info().id) + " failed while halting: " + e.what());
+        std::string("skill ") + std::string(info().id()) + " failed while halting: " + e.what());
   }
 }
 
@@ -132,12 +132,12 @@ Status SyncSkill::onTick(TickContext& ctx) {
     result = evaluate(ctx);
   } catch (const std::exception& e) {
     reportError(ctx, &info(),
-                std::string("skill ") + std::string(info().id) + " failed: " + e.what());
+                std::string("skill ") + std::string(info().id()) + " failed: " + e.what());
     return Status::Failure;
   }
   if (result == Status::Running || result == Status::Idle) {
     reportError(ctx, &info(),
-                "synchronous skill " + std::string(info().id) + " returned " +
+                "synchronous skill " + std::string(info().id()) + " returned " +
                     std::string(toString(result)) + "; treated as FAILURE");
     return Status::Failure;
   }

@@ -5,13 +5,15 @@
 namespace libero {
 
 const Value PortBinding::kNoValue;
+const PortBinding PortBinding::kUnbound;
+const std::string_view NodeInfo::kNoText;
 
 void NodeInfo::appendPath(std::string& out) const {
   if (parent) {
     parent->appendPath(out);
     out += '/';
   }
-  out += segment;
+  out += segment();
   if (ordinal) {
     out += '#';
     out += std::to_string(ordinal);
@@ -48,10 +50,10 @@ const PortBinding* NodeConfig::binding(std::string_view port) const {
 const PortBinding& NodeConfig::require(const std::string& port, ValueType type) const {
   const PortBinding* b = binding(port);
   if (!b)
-    throw std::logic_error(std::string(info_.id) + " asks for port '" + port +
+    throw std::logic_error(std::string(info_.id()) + " asks for port '" + port +
                            "' that its manifest does not declare");
   if (b->type() != type && b->type() != ValueType::Any)
-    throw std::logic_error(std::string(info_.id) + " reads port '" + port + "' as " +
+    throw std::logic_error(std::string(info_.id()) + " reads port '" + port + "' as " +
                            std::string(toString(type)) + " but declares it as " +
                            std::string(toString(b->type())));
   return *b;

@@ -19,7 +19,7 @@ void collect(const Behavior& b, std::uint64_t cycle, int depth, const Blackboard
   const auto* o = dynamic_cast<const Option*>(&b);
   if (o && o->lastCalledCycle() == cycle) {
     ActivationEntry e;
-    e.option = o->info().id;
+    e.option = o->info().id();
     e.path = o->info().path();
     e.depth = depth + 1;
     e.state = o->state().name;

@@ -84,10 +84,11 @@ void Builder::fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id
   // The whole path, for the build only: placePaths makes it a segment below the parent's.
   char* text = static_cast<char*>(paths_.allocate(path.size(), 1));
   std::copy(path.begin(), path.end(), text);
-  spec.info.segment = {text, path.size()};
+  spec.info.segmentText = new (paths_.allocate(sizeof(std::string_view), alignof(std::string_view)))
+      std::string_view(text, path.size());
   const AttributeDef* name = def.attribute("name");
-  spec.info.name = keep(name ? std::string_view(name->value) : std::string_view(id));
-  spec.info.id = spec.info.name == id ? spec.info.name : keep(id);
+  spec.info.nameText = keep(name ? std::string_view(name->value) : std::string_view(id));
+  spec.info.idText = spec.info.name() == id ? spec.info.nameText : keep(id);
   spec.info.where = def.where;
   std::uint64_t h = mix(1469598103934665603ull, def.tag);
   // Attributes in name order, so that reordering them does not change the fingerprint. Most
@@ -127,13 +128,14 @@ void* Builder::specMemory(std::size_t size, std::size_t align) {
 
 void Builder::adopt(NodeSpec* spec) { data_->specs.push_back(spec); }
 
-std::string_view Builder::keep(std::string_view text) {
-  if (text == lastKept_) return lastKept_;  // siblings often share their kind
-  std::string_view& cached = kept_[std::hash<std::string_view>{}(text) % kept_.size()];
-  if (cached != text) {
+const std::string_view* Builder::keep(std::string_view text) {
+  if (text == *lastKept_) return lastKept_;  // siblings often share their kind
+  const std::string_view*& cached = kept_[std::hash<std::string_view>{}(text) % kept_.size()];
+  if (!cached || *cached != text) {
     char* copy = static_cast<char*>(data_->arena.allocate(text.size(), 1));
     std::copy(text.begin(), text.end(), copy);
-    cached = {copy, text.size()};
+    cached = new (data_->arena.allocate(sizeof(std::string_view), alignof(std::string_view)))
+        std::string_view(copy, text.size());
   }
   return lastKept_ = cached;
 }
@@ -153,21 +155,21 @@ void Builder::placePaths() {
   for (std::size_t i = 0; i < specs.size(); ++i) {
     const NodeInfo& n = specs[i]->info;
     Placed& p = placed[i];
-    p.segment = n.segment;
+    p.segment = n.segment();
     if (n.parent) {
-      const std::string_view above = n.parent->segment;
+      const std::string_view above = n.parent->segment();
       p.below = p.segment.size() > above.size() + 1 && p.segment.starts_with(above) &&
                 p.segment[above.size()] == '/';
       if (p.below) p.segment.remove_prefix(above.size() + 1);
     }
     const std::size_t hash = p.segment.rfind('#');
     if (hash != std::string_view::npos && hash + 1 < p.segment.size() &&
-        p.segment[hash + 1] != '0' && p.segment.substr(0, hash) == n.name) {
+        p.segment[hash + 1] != '0' && p.segment.substr(0, hash) == n.name()) {
       const std::string_view digits = p.segment.substr(hash + 1);
       const char* end = digits.data() + digits.size();
       const auto [stop, ec] = std::from_chars(digits.data(), end, p.ordinal);
       if (ec == std::errc() && stop == end)
-        p.segment = n.name;
+        p.segment = n.name();
       else
         p.ordinal = 0;
     }
@@ -175,7 +177,7 @@ void Builder::placePaths() {
   for (std::size_t i = 0; i < specs.size(); ++i) {
     NodeInfo& n = specs[i]->info;
     if (!placed[i].below) n.parent = nullptr;
-    n.segment = placed[i].segment == n.name ? n.name : keep(placed[i].segment);
+    n.segmentText = placed[i].segment == n.name() ? n.nameText : keep(placed[i].segment);
     n.ordinal = placed[i].ordinal;
   }
 }

@@ -81,8 +81,9 @@ class Builder final : public BuildContext {
                 std::string_view path) override;
   void* specMemory(std::size_t size, std::size_t align) override;
   void adopt(NodeSpec* spec) override;
-  // `text` kept in the program's arena, once for the many nodes that share a name or a kind.
-  std::string_view keep(std::string_view text);
+  // `text` and a view of it kept in the program's arena, once for the many nodes that share a
+  // name or a kind.
+  const std::string_view* keep(std::string_view text);
   // Each node's parent and path segment, from the whole paths fillInfo noted (build() only).
   void placePaths();
 
@@ -156,9 +157,9 @@ class Builder final : public BuildContext {
   ParamTable& params_;
   Diagnostics& diag_;
   std::unique_ptr<ProgramData> data_;
-  Arena paths_;                               // every node's whole path, until placePaths
-  std::array<std::string_view, 256> kept_{};  // see keep: a cache, not a set (a miss copies)
-  std::string_view lastKept_;
+  Arena paths_;                                      // every node's whole path, until placePaths
+  std::array<const std::string_view*, 256> kept_{};  // see keep: a cache, not a set (a miss copies)
+  const std::string_view* lastKept_ = &NodeInfo::kNoText;
   std::map<std::string, const NodeDef*> definitions_;
   std::map<std::string, const NodeDef*> models_;
   std::unordered_map<std::string, KindLookup> kinds_;                   // by node ID: see lookUp

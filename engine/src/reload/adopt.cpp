@@ -12,7 +12,7 @@ namespace {
 // both not. Below parents at one path, they are then at one path themselves (NodeInfo::path):
 // matching walks down from the roots instead of making and hashing every node's path.
 bool sameLastStep(const NodeInfo& a, const NodeInfo& b) {
-  return a.segment == b.segment && a.ordinal == b.ordinal && !a.parent == !b.parent;
+  return a.segment() == b.segment() && a.ordinal == b.ordinal && !a.parent == !b.parent;
 }
 
 struct Place {
@@ -22,9 +22,9 @@ struct Place {
 };
 
 bool same(const NodeInfo& a, const NodeInfo& b, const std::vector<std::string>& restart) {
-  if (a.fingerprint != b.fingerprint || a.id != b.id) return false;
+  if (a.fingerprint != b.fingerprint || a.id() != b.id()) return false;
   for (const auto& k : restart)
-    if (k == a.id) return false;
+    if (k == a.id()) return false;
   return true;
 }
 

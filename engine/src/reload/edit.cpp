@@ -130,7 +130,7 @@ class Planner {
     const std::int32_t p = pred_[j];
     if (p >= 0) plan_.adopts.push_back({j, ref(static_cast<std::uint32_t>(p))});
     if (p >= 0) taken_[static_cast<std::size_t>(p)] = kAdopted;  // halted at the swap if it fails
-    scope = scope || (p < 0 && to_.defines(std::string(n_[j].object->info().id)));
+    scope = scope || (p < 0 && to_.defines(std::string(n_[j].object->info().id())));
     for (std::uint32_t k = 0, cj = j + 1; k < n_[j].children; ++k, cj += n_[cj].size) {
       const std::int32_t q = pred_[cj];
       const bool leaf =

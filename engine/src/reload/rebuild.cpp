@@ -129,7 +129,7 @@ void describe(const Program& program, const RoleDef& def, std::vector<std::strin
   if (!def.path.empty()) files.push_back(def.path);
   for (const auto& f : program.files()) files.push_back(f);
   for (const NodeInfo* n : program.nodes())
-    if (!contains(kinds, n->id)) kinds.emplace_back(n->id);
+    if (!contains(kinds, n->id())) kinds.emplace_back(n->id());
 }
 
 std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job) {

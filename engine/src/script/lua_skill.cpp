@@ -52,7 +52,7 @@ class LuaSkill final : public Skill {
     lua_setfield(L, -2, "inputs");
     lua_rawgeti(L, LUA_REGISTRYINDEX, module_->outputsRef);
     lua_setfield(L, -2, "outputs");
-    lua_pushlstring(L, info().name.data(), info().name.size());
+    lua_pushlstring(L, info().name().data(), info().name().size());
     lua_setfield(L, -2, "name");
     const std::string path = info().path();
     lua_pushlstring(L, path.data(), path.size());

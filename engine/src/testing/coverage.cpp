@@ -4,7 +4,7 @@
 namespace libero::testing {
 
 std::string nodeKey(const NodeInfo& node) {
-  return node.where.str() + " node " + std::string(node.id);
+  return node.where.str() + " node " + std::string(node.id());
 }
 
 Coverage coverageItems(const Program& program, const Behavior& instance) {

@@ -32,7 +32,7 @@ std::vector<std::string> optionKeys(const Behavior& arbitrator) {
   if (const Arbitrator* a = asArbitrator(arbitrator))
     for (const auto& o : a->spec().options)
       out.push_back(o.where.str() + " option " + o.name + " of " +
-                    std::string(arbitrator.info().name));
+                    std::string(arbitrator.info().name()));
   return out;
 }
 

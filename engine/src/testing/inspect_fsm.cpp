@@ -32,7 +32,7 @@ std::vector<std::string> stateKeys(const Behavior& machine) {
   std::vector<std::string> out;
   if (const Option* o = asOption(machine))
     for (const auto& s : o->spec().states)
-      out.push_back(s.where.str() + " state " + s.name + " of " + std::string(machine.info().id));
+      out.push_back(s.where.str() + " state " + s.name + " of " + std::string(machine.info().id()));
   return out;
 }
 

@@ -32,7 +32,7 @@ std::set<std::uint32_t> matchNodes(const Program& program, const std::string& pa
 std::string nodeHint(const Program& program, const std::string& pattern) {
   std::vector<std::string> names;
   for (const NodeInfo* n : program.nodes())
-    names.emplace_back(n->name), names.emplace_back(n->path());
+    names.emplace_back(n->name()), names.emplace_back(n->path());
   std::string leaf = pattern.substr(
       pattern.find_last_of("/*") == std::string::npos ? 0 : pattern.find_last_of("/*") + 1);
   std::string hint = didYouMean(leaf.empty() ? pattern : leaf, names);
@@ -91,7 +91,7 @@ std::set<std::uint32_t> findKind(const Behavior& instance, Kind kind, const std:
   forEachNode(instance, [&](const Behavior& b, int) {
     if (!kind(b)) return;
     const NodeInfo& i = b.info();
-    if (i.id == name || i.name == name ||
+    if (i.id() == name || i.name() == name ||
         (hasWildcard(name) ? globMatch(name, i.path()) : i.path() == name))
       out.insert(i.index);
   });
@@ -101,7 +101,7 @@ std::set<std::uint32_t> findKind(const Behavior& instance, Kind kind, const std:
 std::vector<std::string> kindNames(const Behavior& instance, Kind kind) {
   std::vector<std::string> out;
   forEachNode(instance, [&](const Behavior& b, int) {
-    if (kind(b)) out.emplace_back(b.info().name), out.emplace_back(b.info().id);
+    if (kind(b)) out.emplace_back(b.info().name()), out.emplace_back(b.info().id());
   });
   return out;
 }

@@ -141,7 +141,7 @@ std::vector<std::string> mockableSkills(const ScenarioData& d) {
   for (const auto& [id, kind] : d.registry.kinds())
     if (isSkill(&kind) && kind.manifest.plugin != kScenarioMockPlugin) out.push_back(id);
   for (const NodeInfo* n : d.program->nodes()) {
-    const std::string id(n->id);
+    const std::string id(n->id());
     if (isSkill(d.registry.find(id)) && std::find(out.begin(), out.end(), id) == out.end())
       out.push_back(id);
   }
@@ -155,7 +155,7 @@ void checkMocksReplaceNodes(const ScenarioData& d, Diagnostics& diag) {
   for (const auto& m : d.mocks) {
     // A name mock counts nodes of its kind even where a path mock took them over.
     if (!m->skill.empty())
-      for (const NodeInfo* n : d.program->nodes()) m->instances += n->id == m->skill;
+      for (const NodeInfo* n : d.program->nodes()) m->instances += n->id() == m->skill;
     if (m->instances == 0 && m->pattern.empty()) {
       if (skills.empty()) skills = mockableSkills(d);
       diag.error(m->where, "no node '" + m->skill + "' in what runs: the mock replaces nothing",

@@ -14,7 +14,7 @@ void collect(const Behavior& node, std::vector<const Behavior*>& out) {
 
 bool shown(const Behavior& node, bool isRoot) {
   const NodeInfo& info = node.info();
-  return isRoot || info.name != info.id || !isBuiltinTreeNode(info.id);
+  return isRoot || info.name() != info.id() || !isBuiltinTreeNode(info.id());
 }
 
 // Appends the path of every running leaf-most node below `node` to `out`.
@@ -22,7 +22,7 @@ void describe(const Behavior& node, bool isRoot, const std::string& prefix, std:
   std::string here = prefix;
   if (shown(node, isRoot)) {
     if (!here.empty()) here += '/';
-    here += node.info().name;
+    here += node.info().name();
   }
   bool any = false;
   for (const auto& c : node.children()) {

@@ -19,7 +19,7 @@ class RecordingTrace final : public TraceSink {
   void intention(const NodeInfo& arbitrator, std::string_view from, std::string_view to,
                  std::string_view reason) override {
     changes.push_back(
-        {std::string(arbitrator.name), std::string(from), std::string(to), std::string(reason)});
+        {std::string(arbitrator.name()), std::string(from), std::string(to), std::string(reason)});
   }
   // "A: x -> y, B: - -> z"
   std::string str() const {

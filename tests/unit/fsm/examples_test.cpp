@@ -30,7 +30,7 @@ class StandInCondition final : public SyncSkill {
  private:
   Status evaluate(TickContext& ctx) override {
     const World& w = *gWorld;
-    const std::string_view id = info().id;
+    const std::string_view id = info().id();
     bool r = id == "Penalized"                       ? w.penalized
              : id == "Fallen"                        ? w.fallen
              : id == "BallSeen" || id == "BallKnown" ? w.ballSeen
@@ -49,12 +49,12 @@ class StandInAction final : public Skill {
 
  private:
   Status onStart(TickContext& ctx) override {
-    gWorld->log.push_back("start:" + std::string(info().id));
+    gWorld->log.push_back("start:" + std::string(info().id()));
     ticks_ = 0;
     return onRunning(ctx);
   }
   Status onRunning(TickContext&) override {
-    const std::string_view id = info().id;
+    const std::string_view id = info().id();
     ++ticks_;
     if (id == "ApproachBall") return gWorld->ballDistance < 0.1 ? Status::Success : Status::Running;
     if (id == "CheckAndStandUp") return gWorld->fallen ? Status::Running : Status::Success;
@@ -62,7 +62,9 @@ class StandInAction final : public Skill {
     if (id == "WalkToPose") return gWorld->atGoal ? Status::Success : Status::Running;
     return Status::Running;
   }
-  void onHalted(TickContext&) override { gWorld->log.push_back("halt:" + std::string(info().id)); }
+  void onHalted(TickContext&) override {
+    gWorld->log.push_back("halt:" + std::string(info().id()));
+  }
   int ticks_ = 0;
 };
 

@@ -47,7 +47,7 @@ struct TransitionLog : TraceSink {
   std::vector<std::string> lines;  // "M: a -> b (reason)"
   void transition(const NodeInfo& option, std::string_view from, std::string_view to,
                   std::string_view reason) override {
-    lines.push_back(std::string(option.id) + ": " + std::string(from) + " -> " + std::string(to) +
+    lines.push_back(std::string(option.id()) + ": " + std::string(from) + " -> " + std::string(to) +
                     " (" + std::string(reason) + ")");
   }
 };

@@ -38,8 +38,8 @@ TEST_CASE("Every node keeps its id, name and path, whether or not the path ends 
   REQUIRE(nodes.size() == std::size(expected));
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     INFO("node " << i);
-    CHECK(nodes[i]->id == expected[i].id);
-    CHECK(nodes[i]->name == expected[i].name);
+    CHECK(nodes[i]->id() == expected[i].id);
+    CHECK(nodes[i]->name() == expected[i].name);
     CHECK(nodes[i]->path() == expected[i].path);
   }
 }
@@ -54,18 +54,20 @@ TEST_CASE("A path is kept as the parent's, a segment and an ordinal", "[load][bu
   REQUIRE(nodes.size() == 5);
   CHECK(nodes[0]->parent == nullptr);
   CHECK(nodes[1]->parent == nodes[0]);
-  CHECK(nodes[1]->segment == "top");
+  CHECK(nodes[1]->segment() == "top");
   CHECK(nodes[1]->ordinal == 0);
   for (std::size_t i : {2, 3}) {
     INFO("node " << i);
     CHECK(nodes[i]->parent == nodes[1]);
-    CHECK(nodes[i]->segment == "Act");
+    CHECK(nodes[i]->segment() == "Act");
     CHECK(nodes[i]->ordinal == i - 1);
-    // The segment is a view of the name: no characters of its own.
-    CHECK(nodes[i]->segment.data() == nodes[i]->name.data());
+    // The segment is the name's view, and the name the kind's: no text of their own.
+    CHECK(nodes[i]->segmentText == nodes[i]->nameText);
+    CHECK(nodes[i]->nameText == nodes[i]->idText);
   }
+  CHECK(nodes[2]->idText == nodes[3]->idText);  // each distinct text is kept once
   // A name that looks like an ordinal is a name.
-  CHECK(nodes[4]->segment == "x#2");
+  CHECK(nodes[4]->segment() == "x#2");
   CHECK(nodes[4]->ordinal == 0);
   CHECK(nodes[4]->path() == "Main/top/x#2");
 }

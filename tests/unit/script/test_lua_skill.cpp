@@ -49,10 +49,10 @@ struct SkillRig {
     for (const ParamSpec& s : kind->manifest.params) w.table.declare(s);
     w.refresh();
     this->id = id;
-    info.id = this->id;
-    info.name = this->id;
+    info.id() = this->id;
+    info.name() = this->id;
     path = "Main/" + id;
-    info.segment = path;
+    info.segment() = path;
     NodeConfig config(info, kind->manifest, ports, w.table, {});
     node = kind->factory(config);
     return *node;

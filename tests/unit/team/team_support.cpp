@@ -19,7 +19,7 @@ class GoToBall final : public Skill {
 
  private:
   Status onStart(TickContext& ctx) override {
-    moveLog().events.push_back("start:" + std::string(info().name));
+    moveLog().events.push_back("start:" + std::string(info().name()));
     return onRunning(ctx);
   }
   Status onRunning(TickContext& ctx) override {
@@ -27,7 +27,7 @@ class GoToBall final : public Skill {
     return Status::Running;
   }
   void onHalted(TickContext&) override {
-    moveLog().events.push_back("halt:" + std::string(info().name));
+    moveLog().events.push_back("halt:" + std::string(info().name()));
   }
 };
 
@@ -37,7 +37,7 @@ class GoHome final : public Skill {
 
  private:
   Status onStart(TickContext& ctx) override {
-    moveLog().events.push_back("start:" + std::string(info().name));
+    moveLog().events.push_back("start:" + std::string(info().name()));
     return onRunning(ctx);
   }
   Status onRunning(TickContext& ctx) override {
@@ -49,7 +49,7 @@ class GoHome final : public Skill {
     return Status::Running;
   }
   void onHalted(TickContext&) override {
-    moveLog().events.push_back("halt:" + std::string(info().name));
+    moveLog().events.push_back("halt:" + std::string(info().name()));
   }
 };
 

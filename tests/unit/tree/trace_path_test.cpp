@@ -13,9 +13,9 @@ TEST_CASE("activePath lists the running nodes in pre-order", "[tree][trace]") {
   f.tick();
   auto path = activePath(f.root());
   REQUIRE(path.size() == 3);
-  CHECK(path[0]->info().name == "Main");
-  CHECK(path[1]->info().name == "Attack");
-  CHECK(path[2]->info().name == "ApproachBall");
+  CHECK(path[0]->info().name() == "Main");
+  CHECK(path[1]->info().name() == "Attack");
+  CHECK(path[2]->info().name() == "ApproachBall");
 }
 
 TEST_CASE("describeActive leaves out unnamed built-in nodes and keeps subtrees and skills",
