@@ -6,6 +6,7 @@
 #include <string_view>
 #include <tuple>
 #include <type_traits>
+#include <unordered_map>
 #include <vector>
 
 namespace libero {
@@ -18,16 +19,17 @@ std::string_view toString(Scope s);
 using SlotId = std::uint32_t;
 inline constexpr SlotId kNoSlot = ~SlotId{0};
 
-// 12 bytes: a big tree has about two slots a node, and a std::string key made a slot 40 bytes.
+// 8 bytes: a big tree has about two slots a node, and a std::string key made a slot 40 bytes.
 struct SlotInfo {
   // The key's characters in the schema's key text (BlackboardSchema::key).
   std::uint32_t keyAt = 0;
-  std::uint16_t keySize = 0;
+  std::uint16_t keySize : 15 = 0;
+  // Whether the slot has a value after a reset (BlackboardSchema::initial). Few slots have one
+  // (a default, a literal remap): a Value in every slot doubled the schema of a big tree, and an
+  // index into the initial values made every slot a third bigger.
+  std::uint16_t hasInitial : 1 = 0;
   ValueType type = ValueType::Any;  // Any: weakly typed, takes the type of its first write
   Scope scope = Scope::Role;
-  // 1 + where its value after a reset is in the schema's initial values; 0: empty. Few slots
-  // have one (a literal remap): a Value in every slot doubled the schema of a big tree.
-  std::uint32_t initial = 0;
 };
 
 // The names and types of one robot's blackboard entries. Programs resolve their keys against it
@@ -64,8 +66,8 @@ class BlackboardSchema {
   void rehash(std::size_t size);
 
   std::vector<SlotInfo> slots_;
-  std::string keys_;  // every key's characters, one after the other
-  std::vector<Value> initials_;
+  std::string keys_;                            // every key's characters, one after the other
+  std::unordered_map<SlotId, Value> initials_;  // of the slots with hasInitial
   // key -> slot: open addressing with linear probing over a power-of-two table. An entry is
   // the key hash's top 8 bits over slot + 1 in the low 24 (0: empty); keys are compared in
   // slots_ only when the 8 bits match. A build declares a slot for every bound port: with
@@ -75,6 +77,8 @@ class BlackboardSchema {
   // load's time, perf). Four bytes at most two thirds full: 128 KB.
   std::vector<std::uint32_t> index_;
 };
+
+static_assert(sizeof(SlotInfo) == 8);
 
 // One robot's blackboard. A slot's value is kept by its type: a double entry takes 8 bytes, not
 // a 40-byte Value (a big tree has about two slots a node, and Values were a fifth of a robot's

@@ -67,18 +67,35 @@ struct NodeHooks {
 // A port as resolved by the builder: a literal value or a blackboard slot. A program keeps one
 // per port of every node, so it holds pointers, not copies: the port's name, direction and type
 // are its manifest's (the registry outlives every program built from it) and the literal lives
-// in the program's arena. 24 bytes; with a name view and the type copied it was 32.
+// in the program's arena. 16 bytes; with a name view, the type, a literal pointer and a slot it
+// was 32.
 struct PortBinding {
   const PortSpec* spec = nullptr;
-  const Value* literalValue = nullptr;  // set for a literal port only
-  SlotId slot = kNoSlot;                // kNoSlot: literal
   std::string_view name() const { return spec->name; }
   PortDirection direction() const { return spec->direction; }
   ValueType type() const { return spec->type; }
+  // The slot of a port bound to one; kNoSlot for a literal (or a port an error left unbound).
+  SlotId slot() const { return (target_ & 1) ? static_cast<SlotId>(target_ >> 1) : kNoSlot; }
+  // The literal of a literal port; null otherwise.
+  const Value* literalValue() const {
+    return (target_ & 1) ? nullptr : reinterpret_cast<const Value*>(target_);
+  }
   // The literal, or an empty Value for a port bound to a slot (or left unbound by an error).
-  const Value& literal() const { return literalValue ? *literalValue : kNoValue; }
+  const Value& literal() const {
+    const Value* v = literalValue();
+    return v ? *v : kNoValue;
+  }
+  void bindSlot(SlotId slot) {
+    target_ = slot == kNoSlot ? 0 : static_cast<std::uintptr_t>(slot) << 1 | 1;
+  }
+  void bindLiteral(const Value* literal) { target_ = reinterpret_cast<std::uintptr_t>(literal); }
   static const Value kNoValue;
   static const PortBinding kUnbound;  // what a default-constructed Input reads: no slot, no literal
+
+ private:
+  // One word for either: a slot shifted left with the low bit set, or the literal's address
+  // (a Value's is even); 0 for neither.
+  std::uintptr_t target_ = 0;
 };
 
 // A port read at tick time failed (the entry was never written). The node fails.
@@ -109,28 +126,31 @@ class Input {
   explicit Input(const PortBinding& binding) : binding_(&binding) {}
   const T& get(const TickContext& ctx) const {
     const PortBinding& b = *binding_;
-    if (b.slot == kNoSlot) return literal(b);
-    if (const T* v = ctx.blackboard->get<T>(b.slot)) return *v;
+    const SlotId slot = b.slot();
+    if (slot == kNoSlot) return literal(b);
+    if (const T* v = ctx.blackboard->get<T>(slot)) return *v;
     throwUnsetInput(ctx, b);
   }
   // The value, or fallback when the entry has not been written yet.
   const T& getOr(const TickContext& ctx, const T& fallback) const {
     const PortBinding& b = *binding_;
-    if (b.slot == kNoSlot) return literal(b);
-    const T* v = ctx.blackboard->get<T>(b.slot);
+    const SlotId slot = b.slot();
+    if (slot == kNoSlot) return literal(b);
+    const T* v = ctx.blackboard->get<T>(slot);
     return v ? *v : fallback;
   }
   bool available(const TickContext& ctx) const {
-    return binding_->slot == kNoSlot || ctx.blackboard->has(binding_->slot);
+    const SlotId slot = binding_->slot();
+    return slot == kNoSlot || ctx.blackboard->has(slot);
   }
-  SlotId slot() const { return binding_->slot; }
+  SlotId slot() const { return binding_->slot(); }
 
  private:
   // The literal, converted to the port's type when the program was built; zero when the port
   // has none (an optional port left out).
   static const T& literal(const PortBinding& b) {
-    if (b.literalValue)
-      if (const T* v = std::get_if<T>(b.literalValue)) return *v;
+    if (const Value* literal = b.literalValue())
+      if (const T* v = std::get_if<T>(literal)) return *v;
     static const T zero = zeroValue<T>();
     return zero;
   }
@@ -185,7 +205,7 @@ class NodeConfig {
   }
   template <class T>
   Output<T> output(const std::string& port) const {
-    return Output<T>(require(port, valueTypeOf<T>()).slot);
+    return Output<T>(require(port, valueTypeOf<T>()).slot());
   }
   template <class T>
   Param<T> param(const std::string& name) const {

@@ -65,7 +65,7 @@ SlotId BlackboardSchema::declare(std::string_view key, ValueType type, Scope sco
   std::uint32_t& e = index_[place(key, h)];
   if (e == 0) {
     if (slots_.size() >= kSlotMask) throw std::length_error("more than 16M blackboard entries");
-    if (key.size() > 0xffff || keys_.size() + key.size() > 0xffffffffu)
+    if (key.size() > 0x7fff || keys_.size() + key.size() > 0xffffffffu)
       throw std::length_error("blackboard key too long: " + std::string(key.substr(0, 64)));
     e = entry(h, slots_.size());
     SlotInfo& slot = slots_.emplace_back();
@@ -98,16 +98,17 @@ std::vector<SlotId> BlackboardSchema::changedIn(const BlackboardSchema& grown) c
 }
 
 void BlackboardSchema::extend(const BlackboardSchema& grown, const std::vector<SlotId>& changed) {
-  // The copy's initial values are this schema's and then its own: its slots' indices into them
-  // hold here once the new ones are copied.
-  for (std::size_t i = initials_.size(); i < grown.initials_.size(); ++i)
-    initials_.push_back(grown.initials_[i]);
-  for (SlotId id : changed) {
+  auto take = [&](SlotId id) {
     slots_[id] = grown.slots_[id];
-    if (slots_[id].initial) initials_[slots_[id].initial - 1] = grown.initial(id);
-  }
+    if (slots_[id].hasInitial)
+      initials_[id] = grown.initial(id);
+    else
+      initials_.erase(id);
+  };
+  for (SlotId id : changed) take(id);
   const std::size_t known = slots_.size();
-  for (std::size_t i = known; i < grown.slots_.size(); ++i) slots_.push_back(grown.slots_[i]);
+  slots_.resize(grown.slots_.size());
+  for (std::size_t i = known; i < slots_.size(); ++i) take(static_cast<SlotId>(i));
   // `grown` is a copy of this schema that only grew: this schema's keys are its text's prefix.
   assert(grown.keys_.compare(0, keys_.size(), keys_) == 0);
   keys_.append(grown.keys_, keys_.size());
@@ -123,18 +124,12 @@ void BlackboardSchema::extend(const BlackboardSchema& grown, const std::vector<S
 }
 
 const Value& BlackboardSchema::initial(SlotId id) const {
-  const std::uint32_t k = slots_[id].initial;
-  return k ? initials_[k - 1] : kEmpty;
+  return slots_[id].hasInitial ? initials_.find(id)->second : kEmpty;
 }
 
 void BlackboardSchema::setInitial(SlotId id, Value v) {
-  std::uint32_t& k = slots_[id].initial;
-  if (!k) {
-    initials_.push_back(std::move(v));
-    k = static_cast<std::uint32_t>(initials_.size());
-  } else {
-    initials_[k - 1] = std::move(v);
-  }
+  slots_[id].hasInitial = 1;
+  initials_[id] = std::move(v);
 }
 
 void BlackboardSchema::reserve(std::size_t more) {

@@ -28,7 +28,7 @@ std::string NodeInfo::path() const {
 
 void throwUnsetInput(const TickContext& ctx, const PortBinding& binding) {
   throw PortError("input port '" + std::string(binding.name()) + "' reads blackboard entry '" +
-                  std::string(ctx.blackboard->schema().key(binding.slot)) +
+                  std::string(ctx.blackboard->schema().key(binding.slot())) +
                   "', which was never written");
 }
 

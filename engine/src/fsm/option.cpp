@@ -90,7 +90,7 @@ void Option::copyArguments(Blackboard& bb) {
     if (!fresh && c.sourceWrites == sourceWrites && c.localWrites == bb.writeCount(a.local))
       continue;
     if (a.source != kNoSlot && bb.has(a.source))
-      arguments_[i] = bb.value(a.source);
+      bb.read(a.source, arguments_[i]);
     else
       arguments_[i] = a.fallback;
     bb.setValue(a.local, arguments_[i]);

@@ -349,7 +349,7 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, std::string_view path) 
   // whose remapping changed reads other entries, and must not keep its old bindings over a
   // reload (slot ids of a key never change, so an unchanged binding keeps the fingerprint).
   for (const PortBinding& b : spec->ports)
-    spec->info.fingerprint = mix(spec->info.fingerprint, std::uint64_t{b.slot});
+    spec->info.fingerprint = mix(spec->info.fingerprint, std::uint64_t{b.slot()});
   if (kind->check) kind->check(def, spec->ports, diag_);
   for (const auto& p : m.params) {
     if (params_.declare(p) == kNoParam)

@@ -91,7 +91,7 @@ std::span<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const No
       if (k->empty()) {
         diag_.error(where, "empty blackboard reference in port '" + port.name + "'");
       } else {
-        b.slot = key(*k, port.type, where);
+        b.bindSlot(key(*k, port.type, where));
       }
     } else if (port.direction != PortDirection::Input) {
       // Suggest the key the author probably meant: the literal itself when it looks like a key.
@@ -104,7 +104,7 @@ std::span<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const No
           "output port '" + port.name + "' of '" + manifest.id + "' needs a blackboard reference",
           "write " + port.name + "=\"{" + (looksLikeKey ? text : port.name) + "}\"");
     } else if (auto v = parseLiteral(port.type, text)) {
-      b.literalValue = new (specMemory(sizeof(Value), alignof(Value))) Value(std::move(*v));
+      b.bindLiteral(new (specMemory(sizeof(Value), alignof(Value))) Value(std::move(*v)));
     } else {
       diag_.error(where,
                   "'" + text + "' is not a valid " + std::string(toString(port.type)) +

@@ -50,7 +50,7 @@ struct KindSpec : NodeSpec {
   ~KindSpec() override {
     static_assert(std::is_trivially_destructible_v<PortBinding>);
     for (const PortBinding& p : ports)
-      if (p.literalValue) std::destroy_at(p.literalValue);
+      if (const Value* v = p.literalValue()) std::destroy_at(v);
   }
   std::unique_ptr<Behavior> create(const Instantiator& in) const override;
 };

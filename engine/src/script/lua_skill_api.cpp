@@ -69,12 +69,12 @@ int input(lua_State* L) {
   const PortBinding* b = findPort(L, name);
   if (!b || b->direction() == PortDirection::Output)
     return luaL_error(L, "no input port '%s'", name);
-  if (b->slot == kNoSlot) {
+  if (b->slot() == kNoSlot) {
     pushValue(L, b->literal());
   } else {
-    if (!ctx.blackboard->has(b->slot))
+    if (!ctx.blackboard->has(b->slot()))
       return luaL_error(L, "input port '%s' reads an entry that was never written", name);
-    pushValue(L, ctx.blackboard->value(b->slot));
+    pushEntry(L, *ctx.blackboard, b->slot());
   }
   return 1;
 }
@@ -86,10 +86,10 @@ int output(lua_State* L) {
   const PortBinding* b = findPort(L, name);
   if (!b || b->direction() == PortDirection::Input)
     return luaL_error(L, "no output port '%s'", name);
-  if (b->slot == kNoSlot) return 0;
+  if (b->slot() == kNoSlot) return 0;
   bool failed = false;
   {
-    std::string err = storeValue(L, 2, *ctx.blackboard, b->slot, false);
+    std::string err = storeValue(L, 2, *ctx.blackboard, b->slot(), false);
     if (!err.empty()) {
       lua_pushfstring(L, "output port '%s': %s", name, err.c_str());
       failed = true;

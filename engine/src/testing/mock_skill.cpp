@@ -52,7 +52,7 @@ class MockSkill final : public Behavior {
            static_cast<double>(spec_->log && !spec_->log->empty() ? spec_->log->size() - 1 : 0));
     for (const auto& [port, slot] : exposed_) {
       const PortBinding& b = ports_[port];
-      const Value& v = b.slot == kNoSlot ? b.literal() : bb.value(b.slot);
+      const Value& v = b.slot() == kNoSlot ? b.literal() : bb.value(b.slot());
       // Untyped ports hold their literal text; a number reads as a number in the expression.
       if (const auto* text = std::get_if<std::string>(&v))
         if (auto d = parseLiteral(ValueType::Double, *text)) {
@@ -117,7 +117,7 @@ class MockSkill final : public Behavior {
     call.time = ctx.time;
     call.path = info().path();
     for (const auto& b : ports_) {
-      const Value& v = b.slot == kNoSlot ? b.literal() : ctx.bb().value(b.slot);
+      const Value& v = b.slot() == kNoSlot ? b.literal() : ctx.bb().value(b.slot());
       call.inputs[std::string(b.name())] =
           std::holds_alternative<std::monostate>(v) ? std::string("(unset)") : formatValue(v);
     }

@@ -40,7 +40,7 @@ SourceLocation portLocation(const NodeDef& element, const std::string& port) {
 
 const std::int64_t* intLiteral(std::span<const PortBinding> ports, const std::string& port) {
   for (const auto& b : ports)
-    if (b.name() == port && b.slot == kNoSlot) return std::get_if<std::int64_t>(&b.literal());
+    if (b.name() == port && b.slot() == kNoSlot) return std::get_if<std::int64_t>(&b.literal());
   return nullptr;
 }
 

@@ -71,3 +71,23 @@ TEST_CASE("A path is kept as the parent's, a segment and an ordinal", "[load][bu
   CHECK(nodes[4]->ordinal == 0);
   CHECK(nodes[4]->path() == "Main/top/x#2");
 }
+
+TEST_CASE("A port binding holds a slot or a literal in one word", "[load][builder]") {
+  PortBinding b;
+  CHECK(b.slot() == kNoSlot);
+  CHECK(b.literalValue() == nullptr);
+  b.bindSlot(0);
+  CHECK(b.slot() == 0);
+  CHECK(b.literalValue() == nullptr);
+  b.bindSlot(kNoSlot - 1);  // the largest slot
+  CHECK(b.slot() == kNoSlot - 1);
+  const Value literal = 2.5;
+  b.bindLiteral(&literal);
+  CHECK(b.slot() == kNoSlot);
+  CHECK(b.literalValue() == &literal);
+  CHECK(std::get<double>(b.literal()) == 2.5);
+  b.bindSlot(kNoSlot);  // an error left it unbound
+  CHECK(b.slot() == kNoSlot);
+  CHECK(std::holds_alternative<std::monostate>(b.literal()));
+  static_assert(sizeof(PortBinding) == 16);
+}

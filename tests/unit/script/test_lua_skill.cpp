@@ -36,12 +36,14 @@ struct SkillRig {
     REQUIRE(diag.empty());
   }
   void bind(const std::string& port, PortDirection dir, ValueType type, const std::string& key) {
-    ports.push_back(
-        {&portSpecs.emplace_back(PortSpec{port, dir, type, {}, {}}), nullptr, w.slot(key, type)});
+    PortBinding& b = ports.emplace_back();
+    b.spec = &portSpecs.emplace_back(PortSpec{port, dir, type, {}, {}});
+    b.bindSlot(w.slot(key, type));
   }
   void literal(const std::string& port, ValueType type, Value v) {
-    ports.push_back({&portSpecs.emplace_back(PortSpec{port, PortDirection::Input, type, {}, {}}),
-                     &literals.emplace_back(std::move(v)), kNoSlot});
+    PortBinding& b = ports.emplace_back();
+    b.spec = &portSpecs.emplace_back(PortSpec{port, PortDirection::Input, type, {}, {}});
+    b.bindLiteral(&literals.emplace_back(std::move(v)));
   }
   Behavior& make(const std::string& id) {
     const NodeKind* kind = registry.find(id);

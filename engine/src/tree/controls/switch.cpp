@@ -69,7 +69,7 @@ class Switch final : public TreeNode {
  private:
   static AnyPort port(NodeConfig& c, const std::string& name) {
     const PortBinding* b = c.binding(name);
-    return b ? AnyPort{b->slot, b->literal()} : AnyPort{};
+    return b ? AnyPort{b->slot(), b->literal()} : AnyPort{};
   }
 
   Status onTick(TickContext& ctx) override {

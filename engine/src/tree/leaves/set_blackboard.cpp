@@ -48,10 +48,10 @@ class SetBlackboard final : public TreeNode {
     const PortBinding* value = c.binding("value");
     const PortBinding* out = c.binding("output_key");
     if (value) {
-      source_ = value->slot;
+      source_ = value->slot();
       if (const auto* text = std::get_if<std::string>(&value->literal())) text_ = *text;
     }
-    if (out) target_ = out->slot;
+    if (out) target_ = out->slot();
   }
 
  private:
