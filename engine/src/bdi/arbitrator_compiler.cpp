@@ -57,8 +57,8 @@ void ArbitratorCompiler::checkAttributes(const NodeDef& def,
 }
 
 int ArbitratorCompiler::addChild(ArbitratorSpec& spec, const NodeSpec* child) {
-  spec.children.push_back(child);
-  return static_cast<int>(spec.children.size()) - 1;
+  ctx_.addChild(spec, child);
+  return static_cast<int>(spec.children().size()) - 1;
 }
 
 const NodeSpec* ArbitratorCompiler::compile(const NodeDef& def, const NodeDef& callSite,

@@ -105,7 +105,7 @@ const NodeSpec* OptionCompiler::compile() {
       rejectAttributes(*transition, {}, diag);
       compileTransitions(*transition, statePath + "/transition", state.transitions);
     }
-    state.actionBegin = state.actionEnd = static_cast<std::uint32_t>(spec_->children.size());
+    state.actionBegin = state.actionEnd = static_cast<std::uint32_t>(spec_->children().size());
     if (action) compileAction(*action, statePath, state);
   }
   ctx_.popScope();
@@ -225,7 +225,7 @@ void OptionCompiler::compileAction(const NodeDef& action, const std::string& sta
     const std::string path = ctx_.childPath(statePath, action.children, i);
     addChild(c.tag == "SelectOption" ? compileSelectOption(c, path) : ctx_.compileNode(c, path));
   }
-  state.actionEnd = static_cast<std::uint32_t>(spec_->children.size());
+  state.actionEnd = static_cast<std::uint32_t>(spec_->children().size());
 }
 
 const NodeSpec* OptionCompiler::compileSelectOption(const NodeDef& select,
@@ -254,16 +254,16 @@ const NodeSpec* OptionCompiler::compileSelectOption(const NodeDef& select,
       continue;
     }
     if (const NodeSpec* o = ctx_.compileNode(c, ctx_.childPath(path, select.children, i))) {
-      if (dynamic_cast<const OptionSpec*>(o)) spec->children.push_back(o);
+      if (dynamic_cast<const OptionSpec*>(o)) ctx_.addChild(*spec, o);
     }
   }
-  return spec->children.size() == select.children.size() ? spec : nullptr;
+  return spec->children().size() == select.children.size() ? spec : nullptr;
 }
 
 int OptionCompiler::addChild(const NodeSpec* child) {
   if (!child) return -1;
-  spec_->children.push_back(child);
-  return static_cast<int>(spec_->children.size() - 1);
+  ctx_.addChild(*spec_, child);
+  return static_cast<int>(spec_->children().size() - 1);
 }
 
 namespace {

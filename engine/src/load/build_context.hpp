@@ -98,6 +98,8 @@ class BuildContext {
                           const Expression** target) = 0;
   // The pre/post-condition attributes of an element (_skipIf, _while, _onHalted, ...).
   virtual void hooks(const NodeDef& def, NodeSpec& spec) = 0;
+  // Appends `child` to the children of `parent`, a spec of this build.
+  virtual void addChild(NodeSpec& parent, const NodeSpec* child) = 0;
 
  protected:
   virtual void fillInfo(NodeSpec& spec, const NodeDef& def, const std::string& id,

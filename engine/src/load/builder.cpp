@@ -143,7 +143,7 @@ const std::string_view* Builder::keep(std::string_view text) {
 void Builder::placePaths() {
   std::vector<NodeSpec*>& specs = data_->specs;
   for (NodeSpec* s : specs)
-    for (const NodeSpec* c : s->children)
+    for (const NodeSpec* c : s->children())
       if (!c->info.parent) const_cast<NodeSpec*>(c)->info.parent = &s->info;
   // Every segment still holds its whole path here: the parent's is the prefix to take off.
   struct Placed {
@@ -344,13 +344,13 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, std::string_view path) 
   }
   auto* spec = makeSpec<KindSpec>(def, id, path);
   spec->kind = kind;
-  spec->ports = bindPorts(m, def, {});
+  spec->setPorts(bindPorts(m, def, {}));
   // What a node's ports are bound to is part of what it is: the same element under a SubTree
   // whose remapping changed reads other entries, and must not keep its old bindings over a
   // reload (slot ids of a key never change, so an unchanged binding keeps the fingerprint).
-  for (const PortBinding& b : spec->ports)
+  for (const PortBinding& b : spec->ports())
     spec->info.fingerprint = mix(spec->info.fingerprint, std::uint64_t{b.slot()});
-  if (kind->check) kind->check(def, spec->ports, diag_);
+  if (kind->check) kind->check(def, spec->ports(), diag_);
   for (const auto& p : m.params) {
     if (params_.declare(p) == kNoParam)
       diag_.error(def.where,
@@ -361,10 +361,12 @@ const NodeSpec* Builder::compileNode(const NodeDef& def, std::string_view path) 
   }
   hooks(def, *spec);
   const ChildPaths paths(path, def.children);
-  spec->children.reserve(def.children.size());
+  std::vector<const NodeSpec*> children;
+  children.reserve(def.children.size());
   for (std::size_t i = 0; i < def.children.size(); ++i) {
-    if (const NodeSpec* c = compileNode(def.children[i], paths[i])) spec->children.push_back(c);
+    if (const NodeSpec* c = compileNode(def.children[i], paths[i])) children.push_back(c);
   }
+  spec->setChildren(children, data_->arena);
   return spec;
 }
 

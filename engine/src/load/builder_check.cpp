@@ -27,7 +27,7 @@ std::size_t countNodes(const NodeSpec* root) {
     const NodeSpec* s = stack.back();
     stack.pop_back();
     ++n;
-    stack.insert(stack.end(), s->children.begin(), s->children.end());
+    stack.insert(stack.end(), s->children().begin(), s->children().end());
   }
   return n;
 }

@@ -71,6 +71,9 @@ class Builder final : public BuildContext {
   void expression(const std::string& text, const SourceLocation& where, ExpressionUse use,
                   const Expression** target) override;
   void hooks(const NodeDef& def, NodeSpec& spec) override;
+  void addChild(NodeSpec& parent, const NodeSpec* child) override {
+    parent.addChild(child, data_->arena);
+  }
   void whenBuilt(std::function<void()> f) override { whenBuilt_.push_back(std::move(f)); }
   bool isReferenced(SlotId slot) const override {
     return slot < referenced_.size() && referenced_[slot];

@@ -137,9 +137,10 @@ void Builder::hooks(const NodeDef& def, NodeSpec& spec) {
   if (std::none_of(def.attributes.begin(), def.attributes.end(),
                    [](const AttributeDef& a) { return !a.name.empty() && a.name[0] == '_'; }))
     return;
-  if (!spec.hooks) spec.hooks = new (specMemory(sizeof(NodeHooks), alignof(NodeHooks))) NodeHooks();
+  NodeHooks*& hooks = data_->hooks[&spec];
+  if (!hooks) hooks = new (specMemory(sizeof(NodeHooks), alignof(NodeHooks))) NodeHooks();
   static_assert(std::is_trivially_destructible_v<NodeHooks>, "the arena runs no destructor for it");
-  NodeHooks& h = *spec.hooks;
+  NodeHooks& h = *hooks;
   struct Hook {
     const char* name;
     const Expression** target;
@@ -230,9 +231,8 @@ std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
   finish();
   if (!diag_.empty() || !data_->root) return nullptr;
   placePaths();
-  // Node table in pre-order of the main behaviour. Both tables are kept at their size: grown by
-  // doubling, their spare room was 16 bytes per node of a 10,000-node program.
-  data_->specs.shrink_to_fit();
+  // Node table in pre-order of the main behaviour, kept at its size: grown by doubling, its
+  // spare room was 8 bytes per node of a 10,000-node program.
   data_->nodes.reserve(data_->specs.size());  // every node has a spec
   std::uint32_t index = 0;
   std::vector<const NodeSpec*> stack{data_->root};
@@ -241,8 +241,10 @@ std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
     stack.pop_back();
     const_cast<NodeSpec*>(s)->info.index = index++;
     data_->nodes.push_back(&s->info);
-    for (auto it = s->children.rbegin(); it != s->children.rend(); ++it) stack.push_back(*it);
+    for (auto it = s->children().rbegin(); it != s->children().rend(); ++it) stack.push_back(*it);
   }
+  std::erase_if(data_->specs, [](const NodeSpec* s) { return !s->ownsMemory(); });
+  data_->specs.shrink_to_fit();
   return std::make_shared<const Program>(std::move(data_));
 }
 

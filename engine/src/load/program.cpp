@@ -1,5 +1,8 @@
 #include <libero/program.hpp>
 
+#include <algorithm>
+#include <bit>
+
 #include "load/spec.hpp"
 #include "script/script_compiler.hpp"
 
@@ -10,21 +13,44 @@ ProgramData::~ProgramData() {
   for (auto it = specs.rbegin(); it != specs.rend(); ++it) (*it)->~NodeSpec();
 }
 
+void NodeSpec::setChildren(std::span<const NodeSpec* const> all, Arena& arena) {
+  if (all.empty()) return;
+  childAt_ = static_cast<const NodeSpec**>(
+      arena.allocate(all.size() * sizeof(NodeSpec*), alignof(NodeSpec*)));
+  std::copy(all.begin(), all.end(), childAt_);
+  childCount_ = static_cast<std::uint32_t>(all.size());
+}
+
+void NodeSpec::addChild(const NodeSpec* child, Arena& arena) {
+  if (childCount_ == 0 || std::has_single_bit(childCount_)) {  // full
+    const std::size_t room = childCount_ ? 2 * childCount_ : 1;
+    auto* grown =
+        static_cast<const NodeSpec**>(arena.allocate(room * sizeof(NodeSpec*), alignof(NodeSpec*)));
+    std::copy(childAt_, childAt_ + childCount_, grown);
+    childAt_ = grown;  // the old array stays in the arena, unused: few specs add children
+  }
+  childAt_[childCount_++] = child;
+}
+
+Instantiator::Instantiator(const ProgramData& program)
+    : params_(*program.params), hooks_(program.hooks) {}
+
 std::unique_ptr<Behavior> Instantiator::make(const NodeSpec& spec) const {
   auto b = spec.create(*this);
-  if (spec.hooks && spec.hooks->any()) b->setHooks(spec.hooks);
+  if (!hooks_.empty())
+    if (auto h = hooks_.find(&spec); h != hooks_.end() && h->second->any()) b->setHooks(h->second);
   return b;
 }
 
 std::vector<std::unique_ptr<Behavior>> Instantiator::makeChildren(const NodeSpec& spec) const {
   std::vector<std::unique_ptr<Behavior>> out;
-  out.reserve(spec.children.size());
-  for (const NodeSpec* c : spec.children) out.push_back(make(*c));
+  out.reserve(spec.children().size());
+  for (const NodeSpec* c : spec.children()) out.push_back(make(*c));
   return out;
 }
 
 std::unique_ptr<Behavior> KindSpec::create(const Instantiator& in) const {
-  NodeConfig config(info, kind->manifest, ports, in.params(), in.makeChildren(*this));
+  NodeConfig config(info, kind->manifest, ports(), in.params(), in.makeChildren(*this));
   return kind->factory(config);
 }
 
@@ -32,13 +58,13 @@ Program::Program(std::unique_ptr<ProgramData> data) : data_(std::move(data)) {}
 Program::~Program() = default;
 
 std::unique_ptr<Behavior> Program::instantiate() const {
-  return Instantiator(*data_->params).make(*data_->root);
+  return Instantiator(*data_).make(*data_->root);
 }
 
 std::unique_ptr<Behavior> Program::instantiate(const std::string& id) const {
   auto it = data_->definitions.find(id);
   if (it == data_->definitions.end()) return nullptr;
-  return Instantiator(*data_->params).make(*it->second);
+  return Instantiator(*data_).make(*it->second);
 }
 
 std::unique_ptr<Behavior> Program::instantiate(const NodeInfo& node) const {
@@ -46,13 +72,13 @@ std::unique_ptr<Behavior> Program::instantiate(const NodeInfo& node) const {
   const NodeSpec* at = data_->root;
   while (at && &at->info != &node) {
     const NodeSpec* next = nullptr;
-    for (const NodeSpec* c : at->children) {
+    for (const NodeSpec* c : at->children()) {
       if (c->info.index > node.index) break;
       next = c;
     }
     at = next;
   }
-  return at ? Instantiator(*data_->params).make(*at) : nullptr;
+  return at ? Instantiator(*data_).make(*at) : nullptr;
 }
 
 bool Program::defines(const std::string& id) const { return data_->definitions.count(id) > 0; }

@@ -87,7 +87,7 @@ struct PreconditionSpec : NodeSpec {
   const Expression* cond = nullptr;
   Status otherwise = Status::Failure;
   std::unique_ptr<Behavior> create(const Instantiator& in) const override {
-    return std::make_unique<PreconditionNode>(info, &cond, otherwise, in.make(*children.front()));
+    return std::make_unique<PreconditionNode>(info, &cond, otherwise, in.make(*children().front()));
   }
 };
 
@@ -175,7 +175,7 @@ const NodeSpec* compilePrecondition(const NodeDef& def, const std::string& id,
   ctx.hooks(def, *spec);
   if (const NodeSpec* c =
           ctx.compileNode(def.children.front(), ctx.childPath(path, def.children, 0)))
-    spec->children.push_back(c);
+    ctx.addChild(*spec, c);
   return spec;
 }
 

@@ -25,7 +25,7 @@ class SubTreeNode final : public Behavior {
 
 struct SubTreeSpec : NodeSpec {
   std::unique_ptr<Behavior> create(const Instantiator& in) const override {
-    return std::make_unique<SubTreeNode>(info, in.make(*children.front()));
+    return std::make_unique<SubTreeNode>(info, in.make(*children().front()));
   }
 };
 
@@ -42,7 +42,7 @@ const NodeSpec* compileBehaviorTree(const NodeDef& def, const NodeDef& callSite,
   const NodeSpec* root =
       ctx.compileNode(def.children.front(), ctx.childPath(path, def.children, 0));
   if (!root) return nullptr;
-  spec->children.push_back(root);
+  ctx.addChild(*spec, root);
   return spec;
 }
 
