@@ -219,6 +219,11 @@ void BM_BuildProgram(benchmark::State& state) {
   Blackboard blackboard(schema);
   state.counters["blackboard_bytes_per_node"] =
       static_cast<double>(board.live()) / static_cast<double>(state.range(0));
+  // And its instance: all that one robot needs to run the tree (the target is 300 B a node), the
+  // sum of the program, the blackboard and BM_Instantiate's live_bytes_per_node.
+  auto root = program->instantiate();
+  state.counters["robot_bytes_per_node"] =
+      static_cast<double>(heap.live()) / static_cast<double>(state.range(0));
 }
 BENCHMARK(BM_BuildProgram)->Arg(10000)->Unit(benchmark::kMillisecond);
 

@@ -25,8 +25,8 @@ struct SlotInfo {
   std::uint32_t keyAt = 0;
   std::uint16_t keySize : 15 = 0;
   // Whether the slot has a value after a reset (BlackboardSchema::initial). Few slots have one
-  // (a default, a literal remap): a Value in every slot doubled the schema of a big tree, and an
-  // index into the initial values made every slot a third bigger.
+  // (a literal remap): a Value in every slot doubled the schema of a big tree, and an index into
+  // the initial values made every slot a third bigger. (15 bits: keys are at most 32767 long.)
   std::uint16_t hasInitial : 1 = 0;
   ValueType type = ValueType::Any;  // Any: weakly typed, takes the type of its first write
   Scope scope = Scope::Role;
@@ -53,6 +53,8 @@ class BlackboardSchema {
   const Value& initial(SlotId id) const;
   void setInitial(SlotId id, Value v);
   std::size_t size() const { return slots_.size(); }
+  // How many times a weak slot was made strong: a blackboard re-types its slots when it changes.
+  std::uint32_t strengthened() const { return strengthened_; }
   std::vector<std::string> keys() const;
   // Hot reload, where `grown` is a copy of this schema that a build extended: the existing slots
   // it changed (a weak entry made strong, an initial value given), found off the loop thread...
@@ -68,6 +70,7 @@ class BlackboardSchema {
   std::vector<SlotInfo> slots_;
   std::string keys_;                            // every key's characters, one after the other
   std::unordered_map<SlotId, Value> initials_;  // of the slots with hasInitial
+  std::uint32_t strengthened_ = 0;
   // key -> slot: open addressing with linear probing over a power-of-two table. An entry is
   // the key hash's top 8 bits over slot + 1 in the low 24 (0: empty); keys are compared in
   // slots_ only when the 8 bits match. A build declares a slot for every bound port: with
@@ -85,14 +88,16 @@ static_assert(sizeof(SlotInfo) == 8);
 // memory for it). Each slot has a write counter (for SkipUnlessUpdated-style nodes and traces).
 // Reads and writes do no allocation once a string slot has reached its capacity.
 //
-// The storage of a slot is chosen when the slot first appears (sync): a strongly typed entry gets
-// a cell of its type, a weak (Any) entry a Value. A weak entry that a reload makes strong keeps
-// its Value, which takes the new type as well.
+// The storage of a slot follows the schema's type (sync): a strongly typed entry gets a cell of
+// its type, a weak (Any) entry a Value. When a reload makes a weak entry strong, the entry moves
+// to a cell of the new type, with its value if it has that type (a value of another type is
+// dropped: the entry reads as never written until it is written again).
 class Blackboard {
  public:
   explicit Blackboard(const BlackboardSchema& schema);
 
-  // Adds storage for the slots the schema gained (between ticks only); cheap when it gained none.
+  // Adds storage for the slots the schema gained, and re-types the weak slots it made strong
+  // (between ticks only); cheap when it changed nothing.
   void sync();
   // Resets every slot of the given scope to its initial value (a role swap resets Role and
   // Subtree).
@@ -181,7 +186,9 @@ class Blackboard {
   const std::vector<Cell<T>>& cells() const {
     return std::get<std::vector<Cell<T>>>(cells_);
   }
-  void assign(SlotId id, const Value& v);  // setValue without counting a write
+  void assign(SlotId id, const Value& v);     // setValue without counting a write
+  std::uint32_t newCell(std::uint32_t type);  // a default cell of `type`: its place word
+  void retype();
   [[noreturn]] void throwTypeClash(SlotId id, ValueType written) const;
 
   const BlackboardSchema* schema_;
@@ -191,6 +198,7 @@ class Blackboard {
              std::vector<Cell<std::string>>, std::vector<Cell<Vec2>>, std::vector<Cell<Pose2>>>
       cells_;
   std::vector<Value> anys_;
+  std::uint32_t strengthenedSeen_ = 0;  // the schema's strengthened() when last re-typed
 };
 
 template <class F>

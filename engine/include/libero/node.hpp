@@ -19,9 +19,10 @@ class Expression;
 
 // What a node is in its program: immutable, shared by every robot that runs the program.
 // Its texts live in the program's arena, as the NodeInfo itself (a heap block per node was a
-// fifth of a 10,000-node build's allocations). Each distinct text is kept once, with its view,
-// and a node points to the view: most nodes share their kind's id as their name and their name
-// as their segment, and three views were 48 of a node's 88 bytes.
+// fifth of a 10,000-node build's allocations). The builder keeps a text with its view, once for
+// the many nodes that share it (a cache of recent texts, so a text seldom seen may be kept
+// twice), and a node points to the view: most nodes share their kind's id as their name and
+// their name as their segment, and three views were 48 of a node's 88 bytes.
 struct NodeInfo {
   static const std::string_view kNoText;
   const std::string_view* idText = &kNoText;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cassert>
 #include <stdexcept>
+#include <utility>
 
 namespace libero {
 
@@ -81,6 +82,7 @@ SlotId BlackboardSchema::declare(std::string_view key, ValueType type, Scope sco
   if (type == ValueType::Any || s.type == type) return id;
   if (s.type == ValueType::Any) {  // a weak entry takes the first strong type asked of it
     s.type = type;
+    ++strengthened_;
     return id;
   }
   return kNoSlot;
@@ -99,6 +101,8 @@ std::vector<SlotId> BlackboardSchema::changedIn(const BlackboardSchema& grown) c
 
 void BlackboardSchema::extend(const BlackboardSchema& grown, const std::vector<SlotId>& changed) {
   auto take = [&](SlotId id) {
+    if (slots_[id].type == ValueType::Any && grown.slots_[id].type != ValueType::Any)
+      ++strengthened_;
     slots_[id] = grown.slots_[id];
     if (slots_[id].hasInitial)
       initials_[id] = grown.initial(id);
@@ -167,8 +171,39 @@ void makeRoom(V& v, std::size_t needed) {
 
 }  // namespace
 
+std::uint32_t Blackboard::newCell(std::uint32_t type) {
+  std::size_t at = 0;
+  auto place = [&](auto& cells) {
+    if (tagOf<decltype(cells[0].v)>() != type) return;
+    at = cells.size();
+    cells.emplace_back();
+  };
+  std::apply([&](auto&... v) { (place(v), ...); }, cells_);
+  if (type == 0) {
+    at = anys_.size();
+    anys_.emplace_back();
+  }
+  assert(at <= kIndexMask);
+  return type << kTypeShift | static_cast<std::uint32_t>(at);
+}
+
+void Blackboard::retype() {
+  strengthenedSeen_ = schema_->strengthened();
+  for (std::size_t i = 0; i < at_.size(); ++i) {
+    const auto id = static_cast<SlotId>(i);
+    const auto type = static_cast<std::uint32_t>(schema_->info(id).type);
+    if (typeBits(at_[i]) != 0 || type == 0) continue;
+    Value& weak = anys_[index(at_[i])];
+    Value held = std::move(weak);
+    weak.emplace<std::monostate>();
+    at_[i] = newCell(type);
+    if (static_cast<std::uint32_t>(held.index()) == type) assign(id, held);  // else dropped
+  }
+}
+
 void Blackboard::sync() {
   const std::size_t old = at_.size(), n = schema_->size();
+  if (schema_->strengthened() != strengthenedSeen_) retype();
   if (old == n) return;
   std::array<std::size_t, 7> more{};
   for (std::size_t s = old; s < n; ++s)
@@ -180,20 +215,7 @@ void Blackboard::sync() {
              cells_);
   for (std::size_t s = old; s < n; ++s) {
     const auto id = static_cast<SlotId>(s);
-    const std::uint32_t type = static_cast<std::uint32_t>(schema_->info(id).type);
-    std::size_t at = 0;
-    auto place = [&](auto& cells) {
-      if (tagOf<decltype(cells[0].v)>() != type) return;
-      at = cells.size();
-      cells.emplace_back();
-    };
-    std::apply([&](auto&... v) { (place(v), ...); }, cells_);
-    if (type == 0) {
-      at = anys_.size();
-      anys_.emplace_back();
-    }
-    assert(at <= kIndexMask);
-    at_.push_back(type << kTypeShift | static_cast<std::uint32_t>(at));
+    at_.push_back(newCell(static_cast<std::uint32_t>(schema_->info(id).type)));
     writes_.push_back(0);
     assign(id, schema_->initial(id));
   }

@@ -19,15 +19,18 @@ void NodeSpec::setChildren(std::span<const NodeSpec* const> all, Arena& arena) {
       arena.allocate(all.size() * sizeof(NodeSpec*), alignof(NodeSpec*)));
   std::copy(all.begin(), all.end(), childAt_);
   childCount_ = static_cast<std::uint32_t>(all.size());
+  exact_ = 1;
 }
 
 void NodeSpec::addChild(const NodeSpec* child, Arena& arena) {
-  if (childCount_ == 0 || std::has_single_bit(childCount_)) {  // full
-    const std::size_t room = childCount_ ? 2 * childCount_ : 1;
+  const std::uint32_t count = childCount_;
+  if (exact_ || count == 0 || std::has_single_bit(count)) {  // full
+    const std::size_t room = std::bit_ceil(count + 1);
     auto* grown =
         static_cast<const NodeSpec**>(arena.allocate(room * sizeof(NodeSpec*), alignof(NodeSpec*)));
-    std::copy(childAt_, childAt_ + childCount_, grown);
+    std::copy(childAt_, childAt_ + count, grown);
     childAt_ = grown;  // the old array stays in the arena, unused: few specs add children
+    exact_ = 0;
   }
   childAt_[childCount_++] = child;
 }

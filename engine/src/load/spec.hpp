@@ -47,8 +47,8 @@ struct NodeSpec {
   std::span<const NodeSpec* const> children() const { return {childAt_, childCount_}; }
   // The children, when they are known at once: an array of exactly their number in `arena`.
   void setChildren(std::span<const NodeSpec* const> all, Arena& arena);
-  // One more child, for compilers that find them one by one: the array is moved to one twice
-  // its size when it is full (its size a power of two). Not after setChildren.
+  // One more child, for compilers that find them one by one: a full array is moved to one of
+  // the next power of two in size.
   void addChild(const NodeSpec* child, Arena& arena);
 
  private:
@@ -56,7 +56,10 @@ struct NodeSpec {
   // heap block for every node with children), and their 12 bytes leave room for a subclass's
   // first 4 (KindSpec's port count).
   const NodeSpec** childAt_ = nullptr;
-  std::uint32_t childCount_ = 0;
+  std::uint32_t childCount_ : 31 = 0;
+  // The array has room for exactly childCount_ (setChildren); otherwise for the power of two at
+  // or above it.
+  std::uint32_t exact_ : 1 = 0;
 };
 
 // A node of a registered kind: ports bound, children compiled.

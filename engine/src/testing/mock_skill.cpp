@@ -52,7 +52,8 @@ class MockSkill final : public Behavior {
            static_cast<double>(spec_->log && !spec_->log->empty() ? spec_->log->size() - 1 : 0));
     for (const auto& [port, slot] : exposed_) {
       const PortBinding& b = ports_[port];
-      const Value& v = b.slot() == kNoSlot ? b.literal() : bb.value(b.slot());
+      if (b.slot() != kNoSlot) bb.read(b.slot(), read_);
+      const Value& v = b.slot() == kNoSlot ? b.literal() : read_;
       // Untyped ports hold their literal text; a number reads as a number in the expression.
       if (const auto* text = std::get_if<std::string>(&v))
         if (auto d = parseLiteral(ValueType::Double, *text)) {
@@ -127,6 +128,7 @@ class MockSkill final : public Behavior {
   std::shared_ptr<MockSpec> spec_;
   std::vector<PortBinding> ports_;
   std::vector<std::pair<std::size_t, SlotId>> exposed_;  // port index -> the expression's slot
+  Value read_;  // an exposed port's value, read without allocating once it has the capacity
   double started_ = 0;
   std::size_t ticks_ = 0;
 };

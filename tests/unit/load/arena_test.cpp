@@ -1,5 +1,6 @@
 // The program arena: aligned, non-overlapping blocks of any size, small or bigger than a chunk.
 #include "load/arena.hpp"
+#include "load/spec.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -31,4 +32,29 @@ TEST_CASE("Arena blocks are aligned, disjoint and keep what is written in them",
     for (std::size_t j = 0; j < b.size; ++j)
       if (b.at[j] != i % 251) FAIL("block " << i << " was overwritten at byte " << j);
   }
+}
+
+namespace {
+struct TestSpec final : NodeSpec {
+  std::unique_ptr<Behavior> create(const Instantiator&) const override { return nullptr; }
+};
+}  // namespace
+
+TEST_CASE("A spec's children grow in the arena, after an exact list too", "[load][arena]") {
+  Arena arena;
+  TestSpec kids[8];
+  TestSpec added, exact;
+  for (int i = 0; i < 5; ++i) added.addChild(&kids[i], arena);  // 1, 2, 4, then 8 places
+  REQUIRE(added.children().size() == 5);
+  for (int i = 0; i < 5; ++i) CHECK(added.children()[i] == &kids[i]);
+
+  const NodeSpec* three[] = {&kids[0], &kids[1], &kids[2]};
+  exact.setChildren(three, arena);  // exactly 3 places
+  // The arena's next block: a fourth child written in place would land on it.
+  auto* next = static_cast<const void**>(arena.allocate(sizeof(void*), alignof(void*)));
+  *next = nullptr;
+  for (int i = 3; i < 8; ++i) exact.addChild(&kids[i], arena);
+  CHECK(*next == nullptr);
+  REQUIRE(exact.children().size() == 8);
+  for (int i = 0; i < 8; ++i) CHECK(exact.children()[i] == &kids[i]);
 }

@@ -40,23 +40,32 @@ TEST_CASE("A typed entry holds its type only, and says so with the key", "[load]
   CHECK(board.writeCount(speed) == 2);
 }
 
-TEST_CASE("A weak entry takes any type, and keeps doing so when a reload makes it strong",
-          "[load][blackboard]") {
+TEST_CASE("A weak entry takes any type until a reload makes it strong", "[load][blackboard]") {
   BlackboardSchema schema;
   const SlotId weak = schema.declare("weak", ValueType::Any, Scope::Role);
+  const SlotId other = schema.declare("other", ValueType::Any, Scope::Role);
   Blackboard board(schema);
   board.set<std::string>(weak, "far");
   CHECK(board.typeAt(weak) == ValueType::String);
   board.set<std::int64_t>(weak, 4);
   CHECK(*board.get<std::int64_t>(weak) == 4);
   CHECK(board.get<std::string>(weak) == nullptr);
+  board.set<std::string>(other, "text");
 
-  REQUIRE(schema.declare("weak", ValueType::Int, Scope::Role) == weak);
-  const SlotId added = schema.declare("added", ValueType::Pose2, Scope::Role);
+  // A reload's build makes both strong (through a copy of the schema) and adds an entry.
+  BlackboardSchema grown = schema;
+  REQUIRE(grown.declare("weak", ValueType::Int, Scope::Role) == weak);
+  REQUIRE(grown.declare("other", ValueType::Double, Scope::Role) == other);
+  const SlotId added = grown.declare("added", ValueType::Pose2, Scope::Role);
+  schema.extend(grown, schema.changedIn(grown));
   board.sync();
-  CHECK(*board.get<std::int64_t>(weak) == 4);  // its value survives the schema's change
+  CHECK(*board.get<std::int64_t>(weak) == 4);  // a value of the new type survives
+  CHECK_FALSE(board.has(other));               // one of another type cannot
+  CHECK_THROWS_AS(board.set<std::string>(weak, "far"), std::invalid_argument);
   board.set<std::int64_t>(weak, 5);
   CHECK(board.value(weak) == Value(std::int64_t{5}));
+  board.set<double>(other, 0.5);
+  CHECK(*board.get<double>(other) == 0.5);
   board.set<Pose2>(added, Pose2{1, 2, 3});
   CHECK(board.get<Pose2>(added)->theta == 3);
 }

@@ -22,7 +22,8 @@ struct SkillRig {
   test::ScriptWorld w;
   Registry registry;
   Diagnostics diag;
-  std::string id, path;  // info's views point into them, as into a program's arena
+  std::string id, path;  // the texts of info's views, as a program's arena holds them
+  std::string_view idView, pathView;
   NodeInfo info;
   std::vector<PortBinding> ports;
   // What the bindings point to, as a program's manifest and arena hold them (deques keep
@@ -51,10 +52,11 @@ struct SkillRig {
     for (const ParamSpec& s : kind->manifest.params) w.table.declare(s);
     w.refresh();
     this->id = id;
-    info.id() = this->id;
-    info.name() = this->id;
     path = "Main/" + id;
-    info.segment() = path;
+    idView = this->id;
+    pathView = path;
+    info.idText = info.nameText = &idView;
+    info.segmentText = &pathView;
     NodeConfig config(info, kind->manifest, ports, w.table, {});
     node = kind->factory(config);
     return *node;
