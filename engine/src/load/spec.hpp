@@ -89,7 +89,7 @@ struct KindSpec : NodeSpec {
     return false;
   }
 };
-static_assert(sizeof(KindSpec) == 104, "the spec of most nodes of a big program");
+static_assert(sizeof(void*) != 8 || sizeof(KindSpec) == 104, "the spec of most nodes of a program");
 
 struct ProgramData {
   std::string mainId;
