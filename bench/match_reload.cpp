@@ -94,26 +94,26 @@ void BM_MatchCycleDuringReload(benchmark::State& state) {
   std::ostringstream log;
   using Clock = std::chrono::steady_clock;
   Clock::time_point last;
-  double longestTick = 0;
+  Cycle* current = nullptr;  // the cycle whose robots tick
   s.match->afterTick = [&](TeamRuntime&, TeamRobot&) {
     const auto now = Clock::now();
-    longestTick = std::max(longestTick, std::chrono::duration<double>(now - last).count());
+    current->addTick(std::chrono::duration<double>(now - last).count());
     last = now;
   };
   auto cycle = [&] {
     Cycle c;
+    current = &c;
     const auto t0 = Clock::now();
     c.swapped = reloader.poll(log);
     last = Clock::now();
     c.poll = std::chrono::duration<double>(last - t0).count();
-    longestTick = 0;
     s.match->cycle();
-    c.tick = longestTick;
     c.time = std::chrono::duration<double>(Clock::now() - t0).count();
     return c;
   };
   std::vector<double> normal, normalTick, swapCycle, swapPoll, swapTick, idleTick;
   std::vector<double> reloadLongest, idleLongest;
+  RobotTicks robotTicks;
   std::vector<Cycle> reload;
   for (auto _ : state) {
     runReload(editor, cycle, reload);
@@ -124,11 +124,13 @@ void BM_MatchCycleDuringReload(benchmark::State& state) {
       if (k + 1 < swap) {
         normal.push_back(reload[k].time);
         normalTick.push_back(reload[k].tick);
+        robotTicks.addNormal(reload[k]);
       }
     }
     swapCycle.push_back(reload[swap].time);
     swapPoll.push_back(reload[swap].poll);
     swapTick.push_back(reload[swap].tick);
+    robotTicks.addSwap(reload[swap]);
     reloadLongest.push_back(longest);
     idleLongest.push_back(runIdle(cycle, n, idleTick));
     if (s.match->finished()) state.SkipWithError("the match ended");
@@ -139,6 +141,7 @@ void BM_MatchCycleDuringReload(benchmark::State& state) {
   state.counters["swap_ratio"] = median(swapCycle) / cycleMedian;
   state.counters["tick_us"] = 1e6 * tick;
   state.counters["swap_tick_ratio"] = median(swapTick) / tick;
+  state.counters["swap_robot_tick_ratio"] = robotTicks.worstSwapRatio();
   state.counters["build_tick_ratio"] = tick / median(idleTick);
   state.counters["longest_tick_ratio"] = median(reloadLongest) / median(idleLongest);
   state.counters["cycles_per_reload"] =

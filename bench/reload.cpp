@@ -76,17 +76,14 @@ struct Setup {
   void tick(double t) {
     for (auto& r : team->robots()) r.agent->tick(t, nullptr);
   }
-  // The same, returning the longest robot's tick (wall seconds, steady clock: 30 ns a read,
-  // where the thread's CPU clock is a system call).
-  double tickLongest(double t) {
-    double longest = 0;
+  // The same, noting each robot's tick in `c` (wall seconds, steady clock: 30 ns a read, where
+  // the thread's CPU clock is a system call).
+  void tick(double t, Cycle& c) {
     for (auto& r : team->robots()) {
       const auto t0 = std::chrono::steady_clock::now();
       r.agent->tick(t, nullptr);
-      longest = std::max(
-          longest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      c.addTick(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
-    return longest;
   }
 };
 
@@ -152,7 +149,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
     const double c0 = threadCpuSeconds();
     c.swapped = reloader.poll(log);
     c.poll = threadCpuSeconds() - c0;
-    c.tick = s.tickLongest(t += 1.0 / 30);
+    s.tick(t += 1.0 / 30, c);
     c.time = threadCpuSeconds() - c0;
     return c;
   };
@@ -162,6 +159,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
   // Longest robot ticks: per cycle by kind of cycle, and per reload and per idle run (medians:
   // a tick is short enough for one preemption to be most of a mean).
   std::vector<double> normalTick, swapTick, beforeSwapTick, afterSwapTick, idleTick;
+  RobotTicks robotTicks;
   std::vector<double> reloadLongest, idleLongest;
   std::vector<Cycle> reload;
   for (auto _ : state) {
@@ -176,6 +174,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
         normal += c.time;
         ++normalCycles;
         normalTick.push_back(c.tick);
+        robotTicks.addNormal(c);
         longestNormal = std::max(longestNormal, c.time);
       }
     }
@@ -186,6 +185,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
     swapCycle += reload[swap].time;
     swapPoll += reload[swap].poll;
     swapTick.push_back(reload[swap].tick);
+    robotTicks.addSwap(reload[swap]);
     afterSwap += reload[n - 1].time;
     afterPoll += reload[n - 1].poll;
     afterSwapTick.push_back(reload[n - 1].tick);
@@ -210,12 +210,15 @@ void BM_CycleDuringReload(benchmark::State& state) {
   state.counters["longest_ratio"] = longest / mean;
   state.counters["cycles_per_reload"] = static_cast<double>(reloadCycles) / reloads;
   // Robot ticks. tick_us: a normal cycle's longest; the swap cycle's and its neighbours' against
-  // it. longest_tick_ratio: issue #10's figure, the longest tick of a reload against the longest
-  // of as many idle cycles; build_tick_ratio: a normal cycle's tick against an idle one's.
+  // it. swap_robot_tick_ratio: each robot's median tick in the swap cycle against its own in the
+  // normal cycles, the worst robot's (RobotTicks). longest_tick_ratio: issue #10's figure, the
+  // longest tick of a reload against the longest of as many idle cycles; build_tick_ratio: a
+  // normal cycle's tick against an idle one's.
   const double tick = median(normalTick), idle = median(idleTick);
   state.counters["tick_us"] = 1e6 * tick;
   state.counters["idle_tick_us"] = 1e6 * idle;
   state.counters["swap_tick_ratio"] = median(swapTick) / tick;
+  state.counters["swap_robot_tick_ratio"] = robotTicks.worstSwapRatio();
   state.counters["before_swap_tick_ratio"] = median(beforeSwapTick) / tick;
   state.counters["after_swap_tick_ratio"] = median(afterSwapTick) / tick;
   state.counters["build_tick_ratio"] = tick / idle;

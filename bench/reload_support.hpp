@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <ctime>
 #include <filesystem>
@@ -89,10 +90,44 @@ inline double threadCpuSeconds() {
 }
 
 // A cycle of the loop: its time (the loop thread's CPU time, or wall time where the platform
-// runs too), its poll's, whether it swapped, and its longest robot tick.
+// runs too), its poll's, whether it swapped, its longest robot tick and each robot's.
 struct Cycle {
+  static constexpr std::size_t kRobots = 16;
   double time = 0, poll = 0, tick = 0;
   bool swapped = false;
+  std::array<double, kRobots> robotTicks{};  // in robot order (room for two teams of eight)
+  std::size_t robots = 0;
+
+  // The next robot's tick.
+  void addTick(double seconds) {
+    tick = std::max(tick, seconds);
+    if (robots < kRobots) robotTicks[robots++] = seconds;
+  }
+};
+
+// Each robot's ticks in the swap cycles and in the normal ones. The longest tick of a cycle is
+// one preemption away from any value; a robot's median tick is what its code costs. So the
+// figure that shows whether a swap slows the ticks after it is each robot's median tick in the
+// swap cycles against its own median in the normal ones, for the robot the swap slows most.
+class RobotTicks {
+ public:
+  void addNormal(const Cycle& c) { add(c, normal_); }
+  void addSwap(const Cycle& c) { add(c, swap_); }
+  double worstSwapRatio() const {
+    double worst = 0;
+    for (std::size_t r = 0; r < std::min(normal_.size(), swap_.size()); ++r) {
+      const double normal = median(normal_[r]);
+      if (normal > 0) worst = std::max(worst, median(swap_[r]) / normal);
+    }
+    return worst;
+  }
+
+ private:
+  static void add(const Cycle& c, std::vector<std::vector<double>>& to) {
+    if (to.size() < c.robots) to.resize(c.robots);
+    for (std::size_t r = 0; r < c.robots; ++r) to[r].push_back(c.robotTicks[r]);
+  }
+  std::vector<std::vector<double>> normal_, swap_;
 };
 
 // One reload as the loop sees it: ask the editor, then cycle until the poll that swaps, and one
