@@ -2,12 +2,12 @@
 // A team of agents on a platform, and a match: the engine loop of DESIGN.md for every robot.
 #include <libero/agent.hpp>
 #include <libero/assignment.hpp>
-#include <libero/team_comms.hpp>
 #include <libero/platform.hpp>
 #include <libero/program.hpp>
 #include <libero/registry.hpp>
 #include <libero/roles.hpp>
 #include <libero/tactics.hpp>
+#include <libero/team_comms.hpp>
 
 #include <functional>
 #include <map>
@@ -23,9 +23,9 @@ struct TeamRobot {
   std::string role;  // key into TeamDef::roles
   std::unique_ptr<Agent> agent;
   std::unique_ptr<ParameterComposer> composer;  // director, tuners and the role's params
-  WorldModel world;  // what it perceived this cycle
-  std::string pendingRole;  // a swap requested for the next tick boundary
-  std::string initialRole;  // its role in the team file
+  WorldModel world;                             // what it perceived this cycle
+  std::string pendingRole;                      // a swap requested for the next tick boundary
+  std::string initialRole;                      // its role in the team file
   // Team play (docs/team.md): its view of the teammates' messages, what it sends, the role
   // assignment rule it runs after each tick, and what it says of its intention.
   TeamInbox inbox;
@@ -77,6 +77,10 @@ class TeamRuntime {
   // Replaces the tactics (hot reload): every robot gets a new composer (director state starts
   // over) with its role's params, which the caller has validated against `tactics`.
   void replaceTactics(std::shared_ptr<const Tactics> tactics);
+  // Replaces a role's `params:` (hot reload of its role file): every robot playing it takes
+  // them as its role layer from its next tick. The caller has validated them.
+  void replaceRoleParams(const std::string& role,
+                         const std::map<std::string, RoleDef::Setting>& params);
 
  private:
   int side_;

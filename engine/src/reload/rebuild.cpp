@@ -60,14 +60,21 @@ std::shared_ptr<const Registry> reloadSkills(const Registry& base,
   return fresh;
 }
 
-void rolesParamsCheck(const TeamDef& def, const ParamTable& params, const Tactics* tactics,
-                      Diagnostics& diag) {
-  for (const auto& [key, role] : def.roles) {
-    std::map<std::string, ParamText> values;
-    for (const auto& [name, setting] : role.params) values[name] = {setting.value, setting.where};
-    ParameterComposer check(params, tactics);
-    check.setRoleLayer(values, diag);
-  }
+// A role's `params:` as a robot would take them: every name known to `params`, every value of
+// its type and in its range.
+void roleParamsCheck(const RoleDef& role, const ParamTable& params, const Tactics* tactics,
+                     Diagnostics& diag) {
+  std::map<std::string, ParamText> values;
+  for (const auto& [name, setting] : role.params) values[name] = {setting.value, setting.where};
+  ParameterComposer check(params, tactics);
+  check.setRoleLayer(values, diag);
+}
+
+bool sameParams(const RoleDef& a, const RoleDef& b) {
+  return std::equal(a.params.begin(), a.params.end(), b.params.begin(), b.params.end(),
+                    [](const auto& x, const auto& y) {
+                      return x.first == y.first && x.second.value == y.second.value;
+                    });
 }
 
 // Every robot's swap of role `i` made ahead: an edit of its running instance (robots whose
@@ -157,16 +164,23 @@ std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job) {
     }
     // Tactics first: their parameters are what the trees read.
     const std::string& tactics = team.def().tactics;
+    const Tactics* tacticsNow = team.tactics();  // what the roles' params are checked against
+    bool tacticsLoaded = false;
     if (!tactics.empty() && (job->all || contains(job->changed, tactics))) {
       std::shared_ptr<const Tactics> loaded =
           Tactics::load(tactics, *u.schema, *u.params, r->errors);
       if (loaded) {
-        rolesParamsCheck(team.def(), *u.params, loaded.get(), r->errors);
+        tacticsNow = loaded.get();
+        tacticsLoaded = true;
         u.tactics = holding(std::move(loaded), u.params, nullptr);
       }
       names.push_back("tactics of " + team.def().name);
       touched = true;
     }
+    // The role definitions the team will have: each role file re-read if it is part of the job.
+    std::map<std::string, const RoleDef*> defs;
+    for (const auto& [key, def] : team.def().roles) defs[key] = &def;
+    std::vector<std::string> newParams;  // roles whose params a re-read role file changed
     for (std::size_t i = 0; i < job->roles.size(); ++i) {
       const Reloader::Role& role = job->roles[i];
       if (role.team != &team) continue;
@@ -179,8 +193,15 @@ std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job) {
       RoleUpdate ru;
       ru.role = i;
       ru.def = role.def;
-      if (!role.def.path.empty() && !loadRole(role.def.path, ru.def, r->errors)) continue;
-      if (!role.def.name.empty()) ru.def.name = role.def.name;
+      if (!role.def.path.empty()) {
+        // Read afresh, not over the old definition: a setting the file no longer has is gone.
+        RoleDef reread;
+        if (!loadRole(role.def.path, reread, r->errors)) continue;
+        if (!role.def.name.empty()) reread.name = role.def.name;
+        ru.def = std::move(reread);
+        ru.paramsChanged = !sameParams(role.def, ru.def);
+        if (ru.paramsChanged) newParams.push_back(role.key);
+      }
       const std::size_t before = r->errors.size();
       auto docs = readDocuments({ru.def.behavior}, r->errors);
       if (r->errors.size() != before) continue;
@@ -191,6 +212,13 @@ std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job) {
       if (job->running[i]) prepare(*job, i, ru.program, r->restartKinds, ru.prepared);
       r->roles.push_back(std::move(ru));
     }
+    for (const RoleUpdate& ru : r->roles)
+      if (job->roles[ru.role].team == &team) defs[job->roles[ru.role].key] = &ru.def;
+    // After the builds, which may declare parameters the new params set. New tactics may
+    // change what every role's params may be; otherwise only changed params need a look.
+    for (const auto& [key, def] : defs)
+      if (tacticsLoaded || contains(newParams, key))
+        roleParamsCheck(*def, *u.params, tacticsNow, r->errors);
     if (!touched) continue;
     // The loop thread writes the team's schema only in apply, never while a job runs.
     u.schemaChanged = job->teams[t]->schema().changedIn(*u.schema);

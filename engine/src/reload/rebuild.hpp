@@ -48,6 +48,7 @@ struct TeamUpdate {
 struct RoleUpdate {
   std::size_t role = 0;  // index into ReloadJob::roles
   RoleDef def;
+  bool paramsChanged = false;  // the role file's `params:` differ: robots playing it take them
   std::shared_ptr<const Program> program;
   std::vector<std::string> files, kinds;
   std::vector<PreparedInstance> prepared;  // one per robot playing the role at the request

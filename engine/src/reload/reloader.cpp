@@ -280,6 +280,7 @@ bool Reloader::apply(std::ostream& log, std::string* message) {
     // ru.program comes back as the previous program, released with the result.
     stats_.lastKeptNodes +=
         role.team->replaceProgram(role.key, ru.program, r->restartKinds, &ru.prepared);
+    if (ru.paramsChanged) role.team->replaceRoleParams(role.key, ru.def.params);
   }
   ++stats_.reloads;
   const auto end = std::chrono::steady_clock::now();

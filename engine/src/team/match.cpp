@@ -42,7 +42,9 @@ bool TeamRuntime::build(Diagnostics& diag, std::uint64_t matchSeed) {
     char* end = nullptr;
     silentTimeout = std::strtod(it->second.c_str(), &end);
     if (end == it->second.c_str() || *end || silentTimeout <= 0)
-      diag.error(def_.assignmentWhere, "assignment option 'silent_timeout' expects seconds > 0, got '" + it->second + "'");
+      diag.error(
+          def_.assignmentWhere,
+          "assignment option 'silent_timeout' expects seconds > 0, got '" + it->second + "'");
   }
   const std::uint64_t seed = matchSeed * 1000003u + 7919u * static_cast<std::uint64_t>(side_ + 1);
   for (const auto& r : def_.robots) {
@@ -52,7 +54,8 @@ bool TeamRuntime::build(Diagnostics& diag, std::uint64_t matchSeed) {
     robot.initialRole = r.role;
     robot.inbox.silentTimeout = silentTimeout;
     robot.rule = makeAssignmentRule(def_, r.number, diag);
-    robot.agent = std::make_unique<Agent>(schema_, params_, seed + static_cast<std::uint64_t>(r.number));
+    robot.agent =
+        std::make_unique<Agent>(schema_, params_, seed + static_cast<std::uint64_t>(r.number));
     robot.agent->setProgram(programs_.at(r.role));
     robot.composer = std::make_unique<ParameterComposer>(params_, tactics_.get());
     robot.composer->attach(*robot.agent);
@@ -68,7 +71,8 @@ bool TeamRuntime::build(Diagnostics& diag, std::uint64_t matchSeed) {
 
 bool TeamRuntime::applyRoleParams(TeamRobot& robot, Diagnostics& diag) {
   std::map<std::string, ParamText> values;
-  for (const auto& [name, setting] : def_.roles.at(robot.role).params) values[name] = {setting.value, setting.where};
+  for (const auto& [name, setting] : def_.roles.at(robot.role).params)
+    values[name] = {setting.value, setting.where};
   return robot.composer->setRoleLayer(values, diag);
 }
 
@@ -103,7 +107,8 @@ void TeamRuntime::applyPendingRoles() {
   }
 }
 
-std::size_t TeamRuntime::replaceProgram(const std::string& role, std::shared_ptr<const Program>& program,
+std::size_t TeamRuntime::replaceProgram(const std::string& role,
+                                        std::shared_ptr<const Program>& program,
                                         const std::vector<std::string>& restartKinds,
                                         std::vector<PreparedInstance>* prepared) {
   // A robot takes the prepared edit of its own instance: the one made from the program and
@@ -139,7 +144,20 @@ void TeamRuntime::replaceTactics(std::shared_ptr<const Tactics> tactics) {
   }
 }
 
-Match::Match(Platform& platform, std::vector<TeamRuntime*> teams) : platform_(platform), teams_(std::move(teams)) {}
+void TeamRuntime::replaceRoleParams(const std::string& role,
+                                    const std::map<std::string, RoleDef::Setting>& params) {
+  auto it = def_.roles.find(role);
+  if (it == def_.roles.end()) return;
+  it->second.params = params;
+  for (auto& r : robots_) {
+    if (r.role != role) continue;
+    Diagnostics ignored;  // validated by the reloader
+    applyRoleParams(r, ignored);
+  }
+}
+
+Match::Match(Platform& platform, std::vector<TeamRuntime*> teams)
+    : platform_(platform), teams_(std::move(teams)) {}
 
 void Match::cycle(TraceSink* trace) {
   for (TeamRuntime* team : teams_) team->applyPendingRoles();

@@ -53,6 +53,37 @@ struct TacticsTeam {
   }
 };
 
+// A one-robot team whose role comes from a role file, with `params:` the edits change.
+struct RoleFileTeam {
+  Fixture f;
+  ReloadFiles files;
+  std::string rolePath;
+  std::unique_ptr<TeamRuntime> team;
+  static std::string role(const std::string& params) {
+    return "role: Striker\nbehavior: tree.xml\nparams:\n" + params;
+  }
+  RoleFileTeam() {
+    files.write("tree.xml", kTree);
+    TeamDef def;
+    def.name = "T";
+    def.tactics = files.write(
+        "tactics.yaml", "params:\n  test.speed: {default: 0.25, min: 0.0, max: 1.0, unit: m/s}\n");
+    rolePath = files.write("role.yaml", role("  test.speed: 0.3\n"));
+    Diagnostics diag;
+    RoleDef r;
+    REQUIRE(loadRole(rolePath, r, diag));
+    def.roles["striker"] = r;
+    def.robots.push_back({1, "striker", {}});
+    team = std::make_unique<TeamRuntime>(0, def, f.registry);
+    REQUIRE(team->build(diag));
+  }
+  double speed(double t) {
+    Agent& a = *team->robots()[0].agent;
+    a.tick(t, nullptr);
+    return std::get<double>(a.parameters().value(team->params().find("test.speed")));
+  }
+};
+
 // A Lua skill that points the head at a pitch the file sets, counting its starts in yaw.
 std::string luaSkill(int pitch, const std::string& extra = "") {
   return "return {\n  name = \"LuaHead\",\n  description = \"test\",\n  category = \"action\",\n" +
@@ -134,6 +165,44 @@ TEST_CASE("reloader: a tactics edit that changes a declared parameter is rejecte
   CHECK(log.str().find(path + ":2:3:") != std::string::npos);
   CHECK(log.str().find("already declared") != std::string::npos);
   CHECK(t.speed(0.1) == Approx(0.4));
+}
+
+TEST_CASE("reloader: a role file's edited params go live for the robots playing it",
+          "[reload][roles]") {
+  RoleFileTeam t;
+  CHECK(t.speed(0) == Approx(0.3));
+  Reloader reloader({t.team.get()});
+  t.files.write("role.yaml", RoleFileTeam::role("  test.speed: 0.7\n"));
+  std::ostringstream log;
+  REQUIRE(reloader.check(log));
+  INFO(log.str());
+  CHECK(t.speed(0.1) == Approx(0.7));
+  // A setting the file no longer has is gone: the parameter's default again.
+  t.files.write("role.yaml", "role: Striker\nbehavior: tree.xml\n");
+  REQUIRE(reloader.check(log));
+  CHECK(t.speed(0.2) == Approx(0.25));
+}
+
+TEST_CASE("reloader: a role file with invalid params keeps the running role and reports each error",
+          "[reload][roles]") {
+  RoleFileTeam t;
+  Reloader reloader({t.team.get()});
+  const auto program = t.team->program("striker");
+  t.files.write("role.yaml", RoleFileTeam::role("  test.speed: 5.0\n  test.sped: 0.2\n"));
+  std::ostringstream log;
+  CHECK_FALSE(reloader.check(log));
+  INFO(log.str());
+  CHECK(log.str().find("kept the running program of striker") != std::string::npos);
+  CHECK(log.str().find(t.rolePath + ":4:15: error: role value 5") != std::string::npos);
+  CHECK(log.str().find(t.rolePath + ":5:14: error: role sets unknown parameter 'test.sped'") !=
+        std::string::npos);
+  CHECK(log.str().find("did you mean 'test.speed'") != std::string::npos);
+  CHECK(t.team->program("striker") == program);
+  CHECK(t.speed(0.1) == Approx(0.3));
+  // Fixed, it goes live.
+  t.files.write("role.yaml", RoleFileTeam::role("  test.speed: 0.9\n"));
+  REQUIRE(reloader.check(log));
+  CHECK(t.speed(0.2) == Approx(0.9));
 }
 
 TEST_CASE("reloader: an edited Lua skill restarts its running instances with the new code",
