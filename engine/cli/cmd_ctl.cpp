@@ -26,9 +26,9 @@ const CommandRegistration reg{
      [](CLI::App& sub) {
        auto socket = std::make_shared<std::string>();
        auto words = std::make_shared<std::vector<std::string>>();
-       sub.add_option(
-           "--socket", *socket,
-           "control socket (default: $XDG_RUNTIME_DIR/libero.sock or /tmp/libero-<pid>.sock)");
+       sub.add_option("--socket", *socket,
+                      "control socket (default: $XDG_RUNTIME_DIR/libero.sock or "
+                      "/tmp/libero-<uid>.sock, as `libero match --control` alone)");
        sub.add_option("command", *words,
                       "e.g. `role 0 3 striker`, `param 0 3 walk.max_speed 0.2`, `step 10`")
            ->required();

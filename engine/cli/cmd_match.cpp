@@ -112,7 +112,8 @@ int runMatch(const MatchOptions& o) {
   if (o.watch)
     for (const auto& f : session.luaSkills) reloader.watchLuaSkill(f, diag);  // on the plugin path
   MatchControl control(match);
-  control.reload = [&](std::string& m) { return reloader.reloadAll(m); };
+  std::ostringstream reloadNews;  // what a reload reports, printed above the progress line
+  control.reload = [&](std::string& m) { return reloader.reloadAll(m, reloadNews); };
   ControlServer server;
   if (!o.control.empty()) {
     std::string error;
@@ -121,13 +122,16 @@ int runMatch(const MatchOptions& o) {
       return 1;
     }
   }
-  std::ostringstream reloadNews;  // what a reload reports, printed above the progress line
   while (!match.finished()) {
     if (!o.control.empty())
       server.poll([&](const std::string& line) { return control.execute(line); });
     if (o.watch) reloader.poll(reloadNews);
     if (reloadNews.tellp() > 0) {
-      std::fprintf(stderr, "\r%78s\r%s", "", reloadNews.str().c_str());
+      // Over the progress line, which --quiet does not write.
+      if (o.quiet)
+        std::fputs(reloadNews.str().c_str(), stderr);
+      else
+        std::fprintf(stderr, "\r%78s\r%s", "", reloadNews.str().c_str());
       reloadNews.str({});
     }
     if (!control.runCycle()) {
@@ -192,22 +196,30 @@ const CommandRegistration reg{
        sub.add_option("--seed", o->seed, "random seed: the same seed gives the same match")
            ->capture_default_str();
        sub.add_option("--half", o->halfDuration, "seconds of playing time per half")
+           ->check(atLeast(0, true))
            ->capture_default_str();
        sub.add_option("--robots", o->robots, "robots per team (1-7)")
            ->check(CLI::Range(1, 7))
            ->capture_default_str();
        sub.add_option("--speed", o->speed,
                       "simulated seconds per wall second; 0 = as fast as possible")
+           ->check(atLeast(0))
            ->capture_default_str();
        sub.add_option("--sim-config", o->simConfig, "sim2d settings (YAML; docs/sim2d.md)");
        sub.add_option("--video", o->video, "write a video of the match (e.g. out/match.mp4)");
        sub.add_option("--snapshot", o->snapshot,
                       "write the final frame with heat maps (e.g. out/match.png)");
        sub.add_flag("--quiet", o->quiet, "no progress line");
-       sub.add_option("--control", o->control,
-                      "listen for `libero ctl` commands on this socket (docs/team.md)");
+       CLI::Option* control =
+           sub.add_option("--control", o->control,
+                          "listen for `libero ctl` commands on this socket; alone: on the "
+                          "default one, which `libero ctl` uses without --socket (docs/team.md)")
+               ->expected(0, 1);
        sub.add_flag("!--no-watch", o->watch, "do not reload edited trees, role and tactics files");
-       return [o] { return runMatch(*o); };
+       return [o, control] {
+         if (control->count() > 0 && o->control.empty()) o->control = ControlServer::defaultPath();
+         return runMatch(*o);
+       };
      }}};
 
 }  // namespace

@@ -155,8 +155,9 @@ const CommandRegistration reg{
        auto o = std::make_shared<TickOptions>();
        sub.add_option("file", o->file, "the tree, state machine or arbitrator file")->required();
        sub.add_option("--world", o->world, "YAML file of blackboard values per tick (docs/cli.md)");
-       sub.add_option("--ticks", o->ticks, "number of ticks")->default_val(10);
+       sub.add_option("--ticks", o->ticks, "number of ticks")->check(atLeast(0))->default_val(10);
        sub.add_option("--rate", o->rate, "ticks per second when the world file sets none")
+           ->check(atLeast(0, true))
            ->default_val(30);
        sub.add_option("--main", o->main, "the definition to run (default: the file's main tree)");
        sub.add_flag("--watch", o->watch,

@@ -25,7 +25,7 @@ class ControlServer {
   // `handle(line)` (one reply line each). Never blocks.
   void poll(const std::function<std::string(const std::string& line)>& handle);
 
-  // $XDG_RUNTIME_DIR/libero.sock, or /tmp/libero-<pid>.sock.
+  // $XDG_RUNTIME_DIR/libero.sock, or /tmp/libero-<uid>.sock: the same for every process of a user.
   static std::string defaultPath();
 
  private:

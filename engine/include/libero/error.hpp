@@ -60,6 +60,9 @@ class Diagnostics {
  public:
   void error(SourceLocation where, std::string message, std::string hint = {});
   void append(const Diagnostics& other);
+  // Appends the diagnostics of `other` that this list does not hold yet, each once: a mistake
+  // in a file several builds read (an include, a team's options) is reported once.
+  void appendOnce(const Diagnostics& other);
   bool empty() const { return items_.empty(); }
   std::size_t size() const { return items_.size(); }
   const std::vector<Diagnostic>& items() const { return items_; }

@@ -59,8 +59,9 @@ class Reloader {
   // of its swap is written before it returns.
   bool check(std::ostream& log);
   // Rebuilds every role and tactics file now, changed or not, and waits (the control
-  // channel's `reload`).
-  bool reloadAll(std::string& message);
+  // channel's `reload`). `log` gets what poll writes (the swap's line, or the rejection and
+  // every diagnostic); `message` is one line for the reply, with the diagnostics when rejected.
+  bool reloadAll(std::string& message, std::ostream& log);
 
   struct Stats {
     std::size_t reloads = 0;        // successful swaps (one per changed file set)

@@ -53,6 +53,13 @@ void Diagnostics::append(const Diagnostics& other) {
   items_.insert(items_.end(), other.items_.begin(), other.items_.end());
 }
 
+void Diagnostics::appendOnce(const Diagnostics& other) {
+  std::unordered_set<std::string> seen;
+  for (const auto& d : items_) seen.insert(d.str());
+  for (const auto& d : other.items_)
+    if (seen.insert(d.str()).second) items_.push_back(d);
+}
+
 std::string Diagnostics::str() const {
   std::string s;
   for (const auto& d : items_) s += d.str() + "\n";

@@ -88,7 +88,7 @@ CheckSummary checkDefinitions(const Registry& registry, BlackboardSchema& schema
   Diagnostics local;
   Builder builder(registry, schema, params, local);
   CheckSummary summary = builder.check(documents, files, main);
-  appendOnce(diag, local);
+  diag.appendOnce(local);
   return summary;
 }
 

@@ -181,8 +181,4 @@ class Builder final : public BuildContext {
   void markReferenced(SlotId slot);
 };
 
-// Appends `from` to `to`, each problem once: a definition called from several places is
-// compiled at each, and reports its own mistakes (same place, same words) at each.
-void appendOnce(Diagnostics& to, const Diagnostics& from);
-
 }  // namespace libero

@@ -255,14 +255,10 @@ std::shared_ptr<const Program> buildProgram(const Registry& registry, Blackboard
   Diagnostics local;
   Builder builder(registry, schema, params, local);
   auto program = builder.build(documents, main);
-  appendOnce(diag, local);
+  // Each problem once: a definition called from several places is compiled at each, and
+  // reports its own mistakes (same place, same words) at each.
+  diag.appendOnce(local);
   return program;
-}
-
-void appendOnce(Diagnostics& to, const Diagnostics& from) {
-  std::unordered_set<std::string> seen;
-  for (const Diagnostic& d : from.items())
-    if (seen.insert(d.str()).second) to.error(d.where, d.message, d.hint);
 }
 
 }  // namespace libero

@@ -226,6 +226,10 @@ std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job) {
     u.paramsGrow = u.params->size() > job->teams[t]->params().size();
     r->teams.push_back(std::move(u));
   }
+  // Each problem once: a file several roles read (an include) reports its mistakes in each build.
+  Diagnostics errors;
+  errors.appendOnce(r->errors);
+  r->errors = std::move(errors);
   r->job = std::move(job);
   r->nothing = r->teams.empty();
   if (r->nothing) return r;

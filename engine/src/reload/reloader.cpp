@@ -225,15 +225,19 @@ bool Reloader::check(std::ostream& log) {
   return pending || now;
 }
 
-bool Reloader::reloadAll(std::string& message) {
-  std::ostringstream log;
+bool Reloader::reloadAll(std::string& message, std::ostream& log) {
   waitIdle();
   if (ready_) apply(log, nullptr);
   writeLog(log);
   request(true, true);
   waitIdle();
   const bool swapped = apply(log, &message);
-  writeLog(log);  // the message says it all
+  writeLog(log);
+  // The reply is one line: a rejection names every problem there too, so that whoever asked
+  // sees them without the match's output.
+  if (!swapped)
+    for (std::size_t i = 0; i < lastErrors_.items().size(); ++i)
+      message += (i == 0 ? ": " : "; ") + lastErrors_.items()[i].str();
   return swapped;
 }
 

@@ -35,7 +35,8 @@ ControlServer::~ControlServer() { close(); }
 std::string ControlServer::defaultPath() {
   if (const char* dir = std::getenv("XDG_RUNTIME_DIR"); dir && *dir)
     return std::string(dir) + "/libero.sock";
-  return "/tmp/libero-" + std::to_string(::getpid()) + ".sock";
+  // The user's, not the process's: `libero ctl` must find the match's.
+  return "/tmp/libero-" + std::to_string(::getuid()) + ".sock";
 }
 
 bool ControlServer::open(const std::string& path, std::string& error) {

@@ -1,6 +1,8 @@
 // The control channel's commands (docs/team.md, "Control channel").
 #include <libero/control.hpp>
 
+#include "params/tactics_data.hpp"
+
 #include <sstream>
 
 namespace libero {
@@ -77,8 +79,11 @@ std::string MatchControl::execute(const std::string& line) {
   }
   if (cmd == "status" && w.size() == 1) {
     std::ostringstream out;
-    out << "ok " << (paused_ ? "paused" : "running") << " time " << match_.platform().time()
-        << " cycles " << cycles_;
+    out << "ok "
+        << (!paused_     ? "running"
+            : steps_ > 0 ? "stepping " + std::to_string(steps_) + " left,"
+                         : std::string("paused"))
+        << " time " << match_.platform().time() << " cycles " << cycles_;
     for (TeamRuntime* t : match_.teams())
       for (auto& r : t->robots()) out << " " << t->side() << ":" << r.number << "=" << r.role;
     return out.str();
@@ -116,7 +121,7 @@ std::string MatchControl::execute(const std::string& line) {
     if (!v)
       return "error parameter '" + w[3] + "' expects a " + std::string(toString(spec.type)) +
              ", got '" + w[4] + "'";
-    if (const double* d = std::get_if<double>(&*v); d && (*d < spec.min || *d > spec.max))
+    if (!inRange(spec, *v))  // as every other layer checks it: NaN is in no range
       return "error parameter '" + w[3] + "' must be in [" + formatValue(spec.min) + ", " +
              formatValue(spec.max) + "]";
     r->agent->setOverride(id, *v);

@@ -137,9 +137,35 @@ TEST_CASE("reloader: reloadAll rebuilds every role (the control channel's reload
   Reloader reloader({t.team.get()});
   auto before = t.team->program("striker");
   std::string message;
-  CHECK(reloader.reloadAll(message));
+  std::ostringstream log;
+  CHECK(reloader.reloadAll(message, log));
   CHECK(message.rfind("reloaded striker, supporter", 0) == 0);
+  CHECK(log.str().rfind("libero: reload: reloaded striker, supporter", 0) == 0);
   CHECK(t.team->program("striker") != before);
+}
+
+TEST_CASE("reloader: a rejected reloadAll names each problem once, in its reply and its log",
+          "[reload]") {
+  Team t(2);
+  Reloader reloader({t.team.get()});
+  auto before = t.team->program("striker");
+  // Both roles read the file: its mistake is found by both builds.
+  const std::string path =
+      t.files.write("shared.xml", R"(<root main_tree_to_execute="M"><BehaviorTree ID="M">
+  <Sequence><Act name="A"/><Kik/></Sequence></BehaviorTree></root>)");
+  std::string message;
+  std::ostringstream log;
+  CHECK_FALSE(reloader.reloadAll(message, log));
+  INFO(message);
+  INFO(log.str());
+  const std::string problem = path + ":2:28: error: unknown node 'Kik'";
+  CHECK(message.rfind("1 error(s); kept the running program of striker, supporter: " + problem,
+                      0) == 0);
+  CHECK(message.find('\n') == std::string::npos);  // one reply line
+  const std::string text = log.str();
+  CHECK(text.find(problem) != std::string::npos);
+  CHECK(text.find(problem) == text.rfind(problem));
+  CHECK(t.team->program("striker") == before);
 }
 
 TEST_CASE(

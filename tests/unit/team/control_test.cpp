@@ -75,6 +75,10 @@ TEST_CASE("control: param overrides a robot's parameter on every tick", "[team][
   CHECK(
       c.ask("param 0 1 walk.max_speed 3").rfind("error parameter 'walk.max_speed' must be in", 0) ==
       0);
+  // Not a number is in no range, as the other layers check it.
+  CHECK(c.ask("param 0 1 walk.max_speed nan")
+            .rfind("error parameter 'walk.max_speed' must be in", 0) == 0);
+  CHECK(c.team->robots()[0].agent->parameters().get<double>(id) == Approx(0.2));
 }
 
 TEST_CASE("control: pause, step and resume gate the match's cycles", "[team][control]") {
@@ -83,6 +87,7 @@ TEST_CASE("control: pause, step and resume gate the match's cycles", "[team][con
   CHECK(c.ask("pause") == "ok paused");
   CHECK_FALSE(c.control->runCycle());
   CHECK(c.ask("step 2") == "ok stepping 2");
+  CHECK(c.ask("status").rfind("ok stepping 2 left, time", 0) == 0);
   CHECK(c.control->runCycle());
   CHECK(c.control->runCycle());
   CHECK_FALSE(c.control->runCycle());
