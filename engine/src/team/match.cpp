@@ -47,13 +47,14 @@ bool TeamRuntime::build(Diagnostics& diag, std::uint64_t matchSeed) {
           "assignment option 'silent_timeout' expects seconds > 0, got '" + it->second + "'");
   }
   const std::uint64_t seed = matchSeed * 1000003u + 7919u * static_cast<std::uint64_t>(side_ + 1);
+  Diagnostics ruleErrors;  // the rule's options are the team's: each mistake is reported once
   for (const auto& r : def_.robots) {
     TeamRobot robot;
     robot.number = r.number;
     robot.role = r.role;
     robot.initialRole = r.role;
     robot.inbox.silentTimeout = silentTimeout;
-    robot.rule = makeAssignmentRule(def_, r.number, diag);
+    robot.rule = makeAssignmentRule(def_, r.number, ruleErrors);
     robot.agent =
         std::make_unique<Agent>(schema_, params_, seed + static_cast<std::uint64_t>(r.number));
     robot.agent->setProgram(programs_.at(r.role));
@@ -62,6 +63,7 @@ bool TeamRuntime::build(Diagnostics& diag, std::uint64_t matchSeed) {
     if (!applyRoleParams(robot, diag)) return false;
     robots_.push_back(std::move(robot));
   }
+  diag.appendOnce(ruleErrors);
   if (diag.size() != before) {
     robots_.clear();
     return false;

@@ -1,7 +1,9 @@
+#include <libero/assignment.hpp>
 #include <libero/roles.hpp>
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -38,7 +40,8 @@ std::string resolve(const std::string& base, const std::string& rel) {
   return p.lexically_normal().string();
 }
 
-bool scalar(const std::string& path, const YAML::Node& n, const std::string& key, std::string& out, Diagnostics& diag) {
+bool scalar(const std::string& path, const YAML::Node& n, const std::string& key, std::string& out,
+            Diagnostics& diag) {
   if (!n.IsScalar()) {
     diag.error(at(path, n), "'" + key + "' must be a single value");
     return false;
@@ -57,14 +60,18 @@ bool loadRole(const std::string& path, RoleDef& role, Diagnostics& diag) {
   role.where = at(path, root);
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
-    if (key == "role") scalar(path, kv.second, key, role.name, diag);
-    else if (key == "main") scalar(path, kv.second, key, role.main, diag);
+    if (key == "role")
+      scalar(path, kv.second, key, role.name, diag);
+    else if (key == "main")
+      scalar(path, kv.second, key, role.main, diag);
     else if (key == "behavior" || key == "behaviour") {
       std::string rel;
       if (scalar(path, kv.second, key, rel, diag)) {
         role.behavior = resolve(path, rel);
         if (!fs::exists(role.behavior))
-          diag.error(at(path, kv.second), "behaviour file '" + role.behavior + "' does not exist");
+          diag.error(
+              at(path, kv.second),
+              "behaviour file '" + rel + "' does not exist (looked for " + role.behavior + ")");
       }
     } else if (key == "params") {
       if (!kv.second.IsMap()) {
@@ -81,7 +88,8 @@ bool loadRole(const std::string& path, RoleDef& role, Diagnostics& diag) {
                  didYouMean(key, {"role", "behavior", "main", "params"}));
     }
   }
-  if (role.behavior.empty() && diag.size() == before) diag.error(role.where, "a role needs 'behavior: FILE'");
+  if (role.behavior.empty() && diag.size() == before)
+    diag.error(role.where, "a role needs 'behavior: FILE'");
   if (role.name.empty()) role.name = fs::path(path).stem().string();
   return diag.size() == before;
 }
@@ -91,11 +99,15 @@ bool loadTeam(const std::string& path, TeamDef& team, Diagnostics& diag) {
   YAML::Node root;
   if (!loadYaml(path, root, diag)) return false;
   team.path = path;
-  static const std::set<std::string> rules = {"fixed", "dynamic_striker", "captain", "zones"};
+  const std::vector<std::string> rules = assignmentRuleNames();
+  // Every role key the file names, also of roles whose file has errors: a robot playing one is
+  // not reported again as playing an unknown role.
+  std::set<std::string> declared;
   YAML::Node robots;
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
-    if (key == "team") scalar(path, kv.second, key, team.name, diag);
+    if (key == "team")
+      scalar(path, kv.second, key, team.name, diag);
     else if (key == "tactics") {
       std::string rel;
       if (scalar(path, kv.second, key, rel, diag)) team.tactics = resolve(path, rel);
@@ -104,15 +116,17 @@ bool loadTeam(const std::string& path, TeamDef& team, Diagnostics& diag) {
       if (kv.second.IsMap()) {
         for (const auto& o : kv.second) {
           std::string k = o.first.as<std::string>();
-          if (k == "rule") team.assignment = o.second.as<std::string>();
-          else team.assignmentOptions[k] = o.second.as<std::string>();
+          if (k == "rule")
+            team.assignment = o.second.as<std::string>();
+          else
+            team.assignmentOptions[k] = o.second.as<std::string>();
         }
       } else {
         scalar(path, kv.second, key, team.assignment, diag);
       }
-      if (!rules.count(team.assignment))
+      if (std::find(rules.begin(), rules.end(), team.assignment) == rules.end())
         diag.error(team.assignmentWhere, "unknown assignment rule '" + team.assignment + "'",
-                   didYouMean(team.assignment, {rules.begin(), rules.end()}));
+                   didYouMean(team.assignment, rules));
     } else if (key == "roles") {
       if (!kv.second.IsMap()) {
         diag.error(at(path, kv.second), "'roles' maps role names to role files");
@@ -121,10 +135,12 @@ bool loadTeam(const std::string& path, TeamDef& team, Diagnostics& diag) {
       for (const auto& r : kv.second) {
         RoleDef role;
         std::string rel;
+        declared.insert(r.first.as<std::string>());
         if (!scalar(path, r.second, r.first.as<std::string>(), rel, diag)) continue;
         std::string file = resolve(path, rel);
         if (!fs::exists(file)) {
-          diag.error(at(path, r.second), "role file '" + file + "' does not exist");
+          diag.error(at(path, r.second),
+                     "role file '" + rel + "' does not exist (looked for " + file + ")");
           continue;
         }
         if (loadRole(file, role, diag)) team.roles[r.first.as<std::string>()] = std::move(role);
@@ -151,15 +167,17 @@ bool loadTeam(const std::string& path, TeamDef& team, Diagnostics& diag) {
       robot.role = r["role"].as<std::string>();
       if (robot.number < 1 || !numbers.insert(robot.number).second)
         diag.error(robot.where, "robot numbers must be distinct and start at 1");
-      if (!team.roles.count(robot.role)) {
-        std::vector<std::string> names;
-        for (const auto& [n, def] : team.roles) names.push_back(n);
-        diag.error(at(path, r["role"]), "unknown role '" + robot.role + "'", didYouMean(robot.role, names));
-      }
+      if (!declared.count(robot.role))
+        diag.error(at(path, r["role"]), "unknown role '" + robot.role + "'",
+                   didYouMean(robot.role, {declared.begin(), declared.end()}));
       team.robots.push_back(robot);
     }
   }
   if (team.name.empty()) team.name = fs::path(path).stem().string();
+  // The rule's options are checked now, with the file's other errors (the team's build makes
+  // the rule again for every robot).
+  if (std::find(rules.begin(), rules.end(), team.assignment) != rules.end() && !team.robots.empty())
+    makeAssignmentRule(team, team.robots.front().number, diag);
   return diag.size() == before;
 }
 

@@ -1,0 +1,72 @@
+// Team files: every mistake of the file at once, each once, and none that only follows from
+// another.
+#include <libero/match.hpp>
+#include <libero/roles.hpp>
+
+#include "support/fixtures.hpp"
+#include "unit/reload/reload_files.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+using namespace libero;
+using namespace libero::test;
+
+namespace {
+
+const char* kTree =
+    R"(<root main_tree_to_execute="M"><BehaviorTree ID="M"><AlwaysSuccess/></BehaviorTree></root>)";
+
+std::size_t count(const Diagnostics& diag, const std::string& text) {
+  return static_cast<std::size_t>(
+      std::count_if(diag.items().begin(), diag.items().end(),
+                    [&](const Diagnostic& d) { return d.str().find(text) != std::string::npos; }));
+}
+
+}  // namespace
+
+TEST_CASE("a team file reports a missing role file, an option typo and an unknown role at once",
+          "[team][files]") {
+  ReloadFiles files;
+  files.write("tree.xml", kTree);
+  files.write("striker.yaml", "role: Striker\nbehavior: tree.xml\n");
+  const std::string path = files.write("team.yaml",
+                                       "team: T\n"
+                                       "roles: {striker: striker.yaml, defender: defendr.yaml}\n"
+                                       "assignment: {rule: dynamic_striker, kep: goalkeeper}\n"
+                                       "robots:\n"
+                                       "  - {number: 1, role: striker}\n"
+                                       "  - {number: 2, role: defender}\n"
+                                       "  - {number: 3, role: strikr}\n");
+  TeamDef team;
+  Diagnostics diag;
+  CHECK_FALSE(loadTeam(path, team, diag));
+  INFO(diag.str());
+  CHECK(count(diag, path + ":2:42: error: role file 'defendr.yaml' does not exist") == 1);
+  CHECK(count(diag, path + ":7:23: error: unknown role 'strikr' (did you mean 'striker'?)") == 1);
+  CHECK(count(diag, "unknown option 'kep' of assignment rule 'dynamic_striker'") == 1);
+  // The robot playing the role whose file is missing is not reported again.
+  CHECK(count(diag, "unknown role 'defender'") == 0);
+  CHECK(diag.size() == 3);
+}
+
+TEST_CASE("a mistake in the assignment options is reported once, not once per robot",
+          "[team][files]") {
+  Fixture f;
+  ReloadFiles files;
+  TeamDef def;
+  def.name = "T";
+  RoleDef striker;
+  striker.name = "striker";
+  striker.behavior = files.write("tree.xml", kTree);
+  def.roles["striker"] = striker;
+  def.assignment = "dynamic_striker";
+  def.assignmentOptions["kep"] = "goalkeeper";
+  for (int n = 1; n <= 3; ++n) def.robots.push_back({n, "striker", {}});
+  TeamRuntime team(0, def, f.registry);
+  Diagnostics diag;
+  CHECK_FALSE(team.build(diag));
+  INFO(diag.str());
+  CHECK(count(diag, "unknown option 'kep'") == 1);
+}
