@@ -67,9 +67,12 @@ std::unique_ptr<Scenario> Scenario::parse(const std::string& text, const std::st
                                           Diagnostics& diag, const ScenarioOptions& options) {
   const std::size_t before = diag.size();
   auto d = std::make_unique<ScenarioData>();
-  if (!readScenario(text, path, *d, diag)) return nullptr;
+  // A value the reader rejects is left unset and the rest is built all the same, so that the
+  // names the scenario uses are checked too: every error of the file at once. Not when what runs
+  // is unknown: the build could only say so again.
+  if (!readScenario(text, path, *d, diag) && !d->runKnown) return nullptr;
   if (!buildScenario(*d, options.registry, diag)) return nullptr;
-  if (diag.size() != before) return nullptr;  // the reader's unknown keys
+  if (diag.size() != before) return nullptr;  // the reader's errors
   return std::unique_ptr<Scenario>(new Scenario(std::move(d)));
 }
 

@@ -94,6 +94,7 @@ struct ScenarioData {
   std::string rolePath, tacticsPath;
   RoleDef role;
   bool hasRole = false;
+  bool runKnown = false;  // the run section named what runs, and it exists
   std::map<std::string, ParamText> params;
   std::map<std::string, std::pair<bool, SourceLocation>> flags;
   std::uint64_t seed = 1;

@@ -39,7 +39,9 @@ void readExpectations(const YAML::Node& n, const std::string& file, ScenarioData
       x.probe = parseProbe(e, file, {temporal}, diag);
     } else if (temporal.empty()) {
       x.when = When::AtEnd;
-      x.probe = parseProbe(e, file, {}, diag);
+      // The window keys are allowed too, for the did-you-mean of a misspelt one (`eventualy`).
+      x.probe =
+          parseProbe(e, file, {"at", "at_tick", "at_end", "eventually", "always", "never"}, diag);
     } else if (temporal == "at_end") {
       x.when = When::AtEnd;
       x.probe = parseProbe(e[temporal], file, {}, diag);

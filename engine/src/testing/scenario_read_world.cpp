@@ -93,7 +93,8 @@ void readWorld(const YAML::Node& n, const std::string& file, ScenarioData& d, Di
   std::vector<std::string> allowed = worldKeys();
   allowed.push_back("number");
   allowed.push_back("others");
-  if (!checkKeys(n, allowed, file, "world", diag)) return;
+  // An unknown key is reported and skipped: the other keys are still read and checked.
+  checkKeys(n, allowed, file, "world", diag);
   for (const auto& kv : n) {
     const std::string key = kv.first.Scalar();
     if (key == "number") {

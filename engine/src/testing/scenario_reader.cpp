@@ -32,7 +32,8 @@ std::optional<std::string> existingFile(const YAML::Node& n, const std::string& 
   return path;
 }
 
-void readRun(const YAML::Node& n, const std::string& file, ScenarioData& d, Diagnostics& diag) {
+void readRunSection(const YAML::Node& n, const std::string& file, ScenarioData& d,
+                    Diagnostics& diag) {
   if (!n.IsMap()) {
     diag.error(at(file, n), "run is a map: {role: FILE} or {behavior: FILE, main: ID}");
     return;
@@ -60,6 +61,12 @@ void readRun(const YAML::Node& n, const std::string& file, ScenarioData& d, Diag
   if (n["tactics"]) {
     if (auto t = existingFile(n["tactics"], file, "tactics", diag)) d.tacticsPath = *t;
   }
+}
+
+void readRun(const YAML::Node& n, const std::string& file, ScenarioData& d, Diagnostics& diag) {
+  const std::size_t before = diag.size();
+  readRunSection(n, file, d, diag);
+  d.runKnown = diag.size() == before && (d.hasRole || !d.behaviorFiles.empty());
 }
 
 }  // namespace

@@ -73,7 +73,7 @@ std::optional<Vec2> vec2(const YAML::Node& n, const std::string& file, const std
 std::optional<Pose2> pose(const YAML::Node& n, const std::string& file, const std::string& what,
                           Diagnostics& diag) {
   if (auto v = numbers(n, 2, 3)) return Pose2{(*v)[0], (*v)[1], v->size() == 3 ? (*v)[2] : 0.0};
-  diag.error(at(file, n), what + " must be [x, y, theta] (metres, radians)");
+  diag.error(at(file, n), what + " must be [x, y] or [x, y, theta] (metres, radians; theta 0)");
   return std::nullopt;
 }
 

@@ -62,6 +62,23 @@ TEST_CASE("an unknown top-level key does not hide the scenario's other errors",
             "test.yaml:16:12: error: no mock 'Kik' in this scenario (did you mean 'Kick'?)"});
 }
 
+TEST_CASE("a bad value or an unknown world key does not hide the scenario's other errors",
+          "[scenario][errors]") {
+  auto text = support::striker("{ball: [1, 0], bal: [2, 0], game_state: plying}",
+                               "  - {at: 0.5, active: \"*/PrecisionAtack\"}\n"
+                               "  - {eventualy: {within: 1, active: \"*/Shoot\"}}\n");
+  const auto errors = allErrors(text);
+  INFO(text);
+  REQUIRE(errors.size() == 4);
+  CHECK(errors[0].find("unknown key 'bal' in world (did you mean 'ball'?)") != std::string::npos);
+  CHECK(errors[1].find("game_state is initial, ready, set, playing or finished (did you mean "
+                       "'playing'?)") != std::string::npos);
+  CHECK(errors[2].find("unknown key 'eventualy' in an expectation (did you mean 'eventually'?)") !=
+        std::string::npos);
+  CHECK(errors[3].find("'*/PrecisionAtack' (did you mean 'PrecisionAttack'?)") !=
+        std::string::npos);
+}
+
 TEST_CASE("an unknown key inside an expectation names the expectation keys", "[scenario][errors]") {
   auto e = firstError(
       support::striker("{ball: [1, 0]}", "  - {eventually: {within: 1, activ: \"*/Shoot\"}}\n"));
