@@ -23,8 +23,8 @@ class FieldRenderer {
   explicit FieldRenderer(int widthPx = 1024);
   cv::Size frameSize() const { return {width_, height_}; }
   // Draws one frame; also remembers the ball track and the positions for the heat maps.
-  const cv::Mat& frame(const FieldView& view, const std::vector<RobotLabel>& labels, const std::string& teamNames0,
-                       const std::string& teamNames1);
+  const cv::Mat& frame(const FieldView& view, const std::vector<RobotLabel>& labels,
+                       const std::string& teamNames0, const std::string& teamNames1);
   // The last frame above the two teams' heat maps.
   cv::Mat snapshot() const;
 
@@ -37,7 +37,8 @@ class FieldRenderer {
   };
   void drawField(cv::Mat& img, const FieldView& v, const View& at) const;
   void drawRobots(cv::Mat& img, const FieldView& v, const std::vector<RobotLabel>& labels) const;
-  void drawBanner(cv::Mat& img, const FieldView& v, const std::string& t0, const std::string& t1) const;
+  void drawBanner(cv::Mat& img, const FieldView& v, const std::string& t0,
+                  const std::string& t1) const;
   cv::Mat heatmap(int team) const;
 
   cv::Point px(double x, double y) const { return main_.px(x, y); }

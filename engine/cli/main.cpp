@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   CLI::App app{"libero: a data-driven behaviour engine for soccer robots"};
   app.require_subcommand(1);
   auto& all = commands();
-  std::sort(all.begin(), all.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
+  std::sort(all.begin(), all.end(),
+            [](const Command& a, const Command& b) { return a.name < b.name; });
   std::vector<std::pair<CLI::App*, std::function<int()>>> actions;
   for (auto& c : all) {
     CLI::App* sub = app.add_subcommand(c.name, c.description);

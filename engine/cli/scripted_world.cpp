@@ -37,14 +37,18 @@ bool ScriptedWorld::load(const std::string& path, BlackboardSchema& schema, Diag
       const YAML::Node& v = kv.second;
       ValueType guess = ValueType::String;
       if (v.IsSequence() && (v.size() == 2 || v.size() == 3)) {
-        for (std::size_t i = 0; i < v.size(); ++i) a.text += (i ? ";" : "") + v[i].as<std::string>();
+        for (std::size_t i = 0; i < v.size(); ++i)
+          a.text += (i ? ";" : "") + v[i].as<std::string>();
         guess = v.size() == 2 ? ValueType::Vec2 : ValueType::Pose2;
       } else if (v.IsScalar()) {
         a.text = v.as<std::string>();
-        if (a.text == "true" || a.text == "false") guess = ValueType::Bool;
-        else if (parseLiteral(ValueType::Double, a.text)) guess = ValueType::Double;
+        if (a.text == "true" || a.text == "false")
+          guess = ValueType::Bool;
+        else if (parseLiteral(ValueType::Double, a.text))
+          guess = ValueType::Double;
       } else {
-        diag.error(at(path, v), "value of '" + a.key + "' must be a scalar, [x, y] or [x, y, theta]");
+        diag.error(at(path, v),
+                   "value of '" + a.key + "' must be a scalar, [x, y] or [x, y, theta]");
         continue;
       }
       if (schema.find(a.key) == kNoSlot) schema.declare(a.key, guess, Scope::World);
@@ -53,9 +57,12 @@ bool ScriptedWorld::load(const std::string& path, BlackboardSchema& schema, Diag
   };
   for (const auto& kv : root) {
     std::string key = kv.first.as<std::string>();
-    if (key == "rate") rate_ = kv.second.as<double>(0);
-    else if (key == "seed") seed_ = kv.second.as<std::uint64_t>(1);
-    else if (key == "initial") readValues(-1, kv.second);
+    if (key == "rate")
+      rate_ = kv.second.as<double>(0);
+    else if (key == "seed")
+      seed_ = kv.second.as<std::uint64_t>(1);
+    else if (key == "initial")
+      readValues(-1, kv.second);
     else if (key == "at") {
       if (!kv.second.IsMap()) {
         diag.error(at(path, kv.second), "'at' maps tick numbers to values");
@@ -86,10 +93,12 @@ bool ScriptedWorld::check(const BlackboardSchema& schema, Diagnostics& diag) {
       ValueType t = schema.info(a.slot).type;
       auto v = parseLiteral(t == ValueType::Any ? ValueType::String : t, a.text);
       if (t == ValueType::Int && !v) {  // a whole double like 3.0 is fine for an int entry
-        if (auto d = parseLiteral(ValueType::Double, a.text)) v = Value(static_cast<std::int64_t>(std::get<double>(*d)));
+        if (auto d = parseLiteral(ValueType::Double, a.text))
+          v = Value(static_cast<std::int64_t>(std::get<double>(*d)));
       }
       if (!v) {
-        diag.error(a.where, "'" + a.text + "' is not a valid " + std::string(toString(t)) + " for '" + a.key + "'");
+        diag.error(a.where, "'" + a.text + "' is not a valid " + std::string(toString(t)) +
+                                " for '" + a.key + "'");
         continue;
       }
       a.value = *v;

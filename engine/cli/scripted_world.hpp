@@ -29,7 +29,7 @@ class ScriptedWorld {
  private:
   struct Assignment {
     std::string key;
-    std::string text;        // scalar text, or "x;y[;theta]" for lists
+    std::string text;  // scalar text, or "x;y[;theta]" for lists
     SourceLocation where;
     SlotId slot = kNoSlot;
     Value value;

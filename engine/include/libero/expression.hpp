@@ -25,8 +25,8 @@ class ScriptError : public std::runtime_error {
 class Expression {
  public:
   virtual ~Expression() = default;
-  virtual bool test(TickContext& ctx) const = 0;    // as a condition (throws ScriptError)
-  virtual void run(TickContext& ctx) const = 0;     // as a script with assignments
+  virtual bool test(TickContext& ctx) const = 0;      // as a condition (throws ScriptError)
+  virtual void run(TickContext& ctx) const = 0;       // as a script with assignments
   virtual double number(TickContext& ctx) const = 0;  // as a numeric value (utilities, setpoints)
   virtual const SourceLocation& where() const = 0;
   virtual const std::string& source() const = 0;

@@ -19,7 +19,8 @@ struct FieldView {
   };
   struct Event {
     enum class Kind : std::uint8_t { Goal, Kick, Fall, Penalty, BallOut } kind = Kind::Kick;
-    int team = 0, number = 0;  // who kicked / fell / was penalized; for a goal, the team that scored
+    int team = 0,
+        number = 0;  // who kicked / fell / was penalized; for a goal, the team that scored
   };
   double time = 0;
   GameState gameState = GameState::Initial;

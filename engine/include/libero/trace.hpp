@@ -16,7 +16,9 @@ class TraceSink {
  public:
   virtual ~TraceSink() = default;
   // A node's stored status changed (Skipped is reported as a change to Skipped, without storing).
-  virtual void status(const NodeInfo& node, Status from, Status to) { (void)node, (void)from, (void)to; }
+  virtual void status(const NodeInfo& node, Status from, Status to) {
+    (void)node, (void)from, (void)to;
+  }
   // A state machine option changed state (reason: the transition's source text).
   virtual void transition(const NodeInfo& option, std::string_view from, std::string_view to,
                           std::string_view reason) {

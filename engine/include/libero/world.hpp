@@ -12,11 +12,11 @@ enum class GameState : std::uint8_t { Initial, Ready, Set, Playing, Finished };
 std::string_view toString(GameState s);
 
 struct PerceivedRobot {
-  int number = 0;       // player number (1-based), 0 if unknown
-  Pose2 pose;           // field frame, estimated
+  int number = 0;  // player number (1-based), 0 if unknown
+  Pose2 pose;      // field frame, estimated
   bool teammate = false;
   bool fallen = false;
-  double age = 0;       // seconds since this observation
+  double age = 0;  // seconds since this observation
   // What a teammate said of itself in its last team message (docs/team.md); defaults when
   // the robot was only seen.
   std::string role;
@@ -44,20 +44,20 @@ struct WorldModel {
   int team = 0;     // 0 or 1
   int number = 1;   // player number, 1-based
 
-  Pose2 self;             // estimated own pose
-  double selfStd = 0;     // position uncertainty (std dev, m)
+  Pose2 self;          // estimated own pose
+  double selfStd = 0;  // position uncertainty (std dev, m)
   bool fallen = false;
   bool penalized = false;
   double penaltyRemaining = 0;
 
-  bool ballSeen = false;  // seen by this robot this cycle
-  double ballAge = 1e9;   // seconds since this robot last saw the ball
-  Vec2 ballField{0, 0};   // last estimate, field frame
+  bool ballSeen = false;    // seen by this robot this cycle
+  double ballAge = 1e9;     // seconds since this robot last saw the ball
+  Vec2 ballField{0, 0};     // last estimate, field frame
   Vec2 ballRelative{0, 0};  // last estimate, robot frame
   Vec2 ballVelocity{0, 0};  // field frame, estimated
 
-  std::vector<PerceivedRobot> teammates;  // from perception and team messages
-  std::vector<PerceivedRobot> opponents;  // as perceived
+  std::vector<PerceivedRobot> teammates;       // from perception and team messages
+  std::vector<PerceivedRobot> opponents;       // as perceived
   std::vector<TeamBallObservation> teamBalls;  // teammates' ball sightings (team messages)
 
   GameState gameState = GameState::Initial;
@@ -67,7 +67,8 @@ struct WorldModel {
   int half = 1;
 
   // Field geometry, so skills need no separate configuration.
-  double fieldLength = 9.0, fieldWidth = 6.0, goalWidth = 1.5, penaltyAreaLength = 1.65, penaltyAreaWidth = 4.0;
+  double fieldLength = 9.0, fieldWidth = 6.0, goalWidth = 1.5, penaltyAreaLength = 1.65,
+         penaltyAreaWidth = 4.0;
   Vec2 opponentGoal() const { return {fieldLength / 2, 0}; }
   Vec2 ownGoal() const { return {-fieldLength / 2, 0}; }
 

@@ -30,17 +30,20 @@ const PortSpec* NodeManifest::port(std::string_view name) const {
 
 PortSpec inputPort(std::string name, ValueType type, std::string description,
                    std::optional<std::string> defaultValue) {
-  return {std::move(name), PortDirection::Input, type, std::move(defaultValue), std::move(description)};
+  return {std::move(name), PortDirection::Input, type, std::move(defaultValue),
+          std::move(description)};
 }
 
 PortSpec outputPort(std::string name, ValueType type, std::string description,
                     std::optional<std::string> defaultValue) {
-  return {std::move(name), PortDirection::Output, type, std::move(defaultValue), std::move(description)};
+  return {std::move(name), PortDirection::Output, type, std::move(defaultValue),
+          std::move(description)};
 }
 
 ParamSpec param(std::string name, double defaultValue, double min, double max, std::string unit,
                 std::string description) {
-  return {std::move(name), ValueType::Double, Value(defaultValue), min, max, std::move(unit), std::move(description)};
+  return {std::move(name), ValueType::Double,     Value(defaultValue), min, max,
+          std::move(unit), std::move(description)};
 }
 
 }  // namespace libero

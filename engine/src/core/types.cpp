@@ -29,7 +29,8 @@ std::optional<ValueType> valueTypeFromString(std::string_view name) {
   // Names BehaviorTree.CPP and Groot2 write in TreeNodesModel port types.
   if (name == "std::string") return ValueType::String;
   if (name == "float" || name == "double") return ValueType::Double;
-  if (name == "int" || name == "long" || name == "int64_t" || name == "unsigned int" || name == "unsigned")
+  if (name == "int" || name == "long" || name == "int64_t" || name == "unsigned int" ||
+      name == "unsigned")
     return ValueType::Int;
   if (name == "BT::AnyTypeAllowed" || name == "BT::Any" || name.empty()) return ValueType::Any;
   return std::nullopt;
@@ -68,7 +69,8 @@ std::optional<std::array<double, N>> parseNumbers(std::string_view text) {
   for (std::size_t i = 0; i < N; ++i) {
     std::size_t end = text.find(';', start);
     if ((end == std::string_view::npos) != (i == N - 1)) return std::nullopt;
-    std::string_view part = text.substr(start, end == std::string_view::npos ? text.npos : end - start);
+    std::string_view part =
+        text.substr(start, end == std::string_view::npos ? text.npos : end - start);
     while (!part.empty() && part.front() == ' ') part.remove_prefix(1);
     while (!part.empty() && part.back() == ' ') part.remove_suffix(1);
     auto v = parseDouble(part);
@@ -92,7 +94,8 @@ std::optional<Value> parseLiteral(ValueType type, std::string_view text) {
     case ValueType::Int: {
       std::int64_t v = 0;
       auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-      if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+      if (text.empty() || ec != std::errc() || end != text.data() + text.size())
+        return std::nullopt;
       return Value(v);
     }
     case ValueType::Double: {

@@ -60,7 +60,8 @@ void writeWorld(Blackboard& bb, const WorldSlots& w, const WorldModel& m) {
   bb.set(w.ballAngle, std::atan2(m.ballRelative.y(), m.ballRelative.x()));
   // game_state is a short constant string: assignment reuses the slot's capacity.
   std::string_view gs = toString(m.gameState);
-  if (const std::string* cur = bb.get<std::string>(w.gameState); !cur || *cur != gs) bb.set(w.gameState, std::string(gs));
+  if (const std::string* cur = bb.get<std::string>(w.gameState); !cur || *cur != gs)
+    bb.set(w.gameState, std::string(gs));
   bb.set(w.playing, m.gameState == GameState::Playing && !m.penalized);
   bb.set(w.kickoffOwn, m.kickoffOwn);
   bb.set(w.scoreOwn, std::int64_t{m.scoreOwn});

@@ -45,20 +45,21 @@ class ScriptCompiler {
 
   // Syntax check and name analysis. On a syntax error, adds a diagnostic at `where` (the
   // attribute's location) with Lua's own message, and returns nullopt.
-  virtual std::optional<ScriptNames> parse(const std::string& text, ExpressionUse use, Dialect dialect,
-                                           const SourceLocation& where, Diagnostics& diag) = 0;
+  virtual std::optional<ScriptNames> parse(const std::string& text, ExpressionUse use,
+                                           Dialect dialect, const SourceLocation& where,
+                                           Diagnostics& diag) = 0;
 
   // Compiles a parsed expression. `names` holds every name of parse().reads and .writes,
   // resolved. The returned expression lives as long as this compiler.
   virtual const Expression* compile(const std::string& text, ExpressionUse use, Dialect dialect,
-                                    const SourceLocation& where, const std::vector<ResolvedName>& names,
-                                    Diagnostics& diag) = 0;
+                                    const SourceLocation& where,
+                                    const std::vector<ResolvedName>& names, Diagnostics& diag) = 0;
 };
 
 // Limits of the sandbox, per Lua state and per evaluation.
 struct ScriptLimits {
-  std::size_t memoryBytes = 8u << 20;    // per Lua state
-  int instructionBudget = 100000;        // per evaluation (counted by a Lua hook)
+  std::size_t memoryBytes = 8u << 20;  // per Lua state
+  int instructionBudget = 100000;      // per evaluation (counted by a Lua hook)
 };
 
 // A compiler backed by one sandboxed Lua state, owned by the program it builds for.

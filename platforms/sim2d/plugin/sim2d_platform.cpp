@@ -63,14 +63,21 @@ class Sim2dPlatform final : public Platform {
 
 std::unique_ptr<Platform> makeSim2d(const PlatformConfig& config) {
   SimConfig sc;
-  if (!config.configPath.empty()) sc = loadSimConfigFile(config.configPath);
-  else if (!config.configText.empty()) sc = loadSimConfig(YAML::Load(config.configText));
+  if (!config.configPath.empty())
+    sc = loadSimConfigFile(config.configPath);
+  else if (!config.configText.empty())
+    sc = loadSimConfig(YAML::Load(config.configText));
   if (config.robotsPerTeam > 0) sc.robots = {config.robotsPerTeam, config.robotsPerTeam};
   for (const auto& [key, value] : config.options) {
-    if (key == "half_duration") sc.game.halfDuration = std::stod(value);
-    else if (key == "robots_team0") sc.robots[0] = std::stoi(value);
-    else if (key == "robots_team1") sc.robots[1] = std::stoi(value);
-    else throw std::runtime_error("sim2d: unknown option '" + key + "' (known: half_duration, robots_team0, robots_team1)");
+    if (key == "half_duration")
+      sc.game.halfDuration = std::stod(value);
+    else if (key == "robots_team0")
+      sc.robots[0] = std::stoi(value);
+    else if (key == "robots_team1")
+      sc.robots[1] = std::stoi(value);
+    else
+      throw std::runtime_error("sim2d: unknown option '" + key +
+                               "' (known: half_duration, robots_team0, robots_team1)");
   }
   validate(sc);
   return std::make_unique<Sim2dPlatform>(std::move(sc), config.seed);

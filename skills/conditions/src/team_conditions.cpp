@@ -47,7 +47,8 @@ class LeadsAttack final : public SyncSkill {
         if (!b.known) continue;
         const Vec2 d = b.field - t.pose.position();
         const double bearing = std::remainder(std::atan2(d.y(), d.x()) - t.pose.theta, 2 * M_PI);
-        theirs = d.norm() / std::max(speed_.get(ctx), 1e-3) + std::abs(bearing) / std::max(turn_.get(ctx), 1e-3);
+        theirs = d.norm() / std::max(speed_.get(ctx), 1e-3) +
+                 std::abs(bearing) / std::max(turn_.get(ctx), 1e-3);
       }
       if (theirs < best || (theirs == best && t.number < bestNumber)) {
         best = theirs;

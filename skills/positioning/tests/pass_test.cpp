@@ -32,7 +32,7 @@ TEST_CASE("SelectPassTarget: never passes to itself, a fallen or a long-unseen t
   Rig rig("<SelectPassTarget/>");
   passScene(rig.world);
   rig.world.teammates[1].fallen = true;
-  rig.world.teammates[3].age = 5.0;  // #4 not heard of for 5 s
+  rig.world.teammates[3].age = 5.0;         // #4 not heard of for 5 s
   rig.setParam("pass.min_utility", -10.0);  // any feasible pass is accepted
   REQUIRE(rig.tick() == Status::Success);
   CHECK(rig.out<std::int64_t>("pass_receiver") == 3);  // the only one left

@@ -182,8 +182,9 @@ TEST_CASE(
   CHECK(behind.falls == 0);
 
   // Measured (seed 11, when the shipped line was at -2.5; it is -2.0 now): level -2.12 (back on
-  // the line), behind 0.77 (walking up to the line at 1.5 at the Pressing speed): 2.9 m apart. The margin, 1 m, is about a third of that: a
-  // LineDefense that moved the line by less, or a defender that ignored it, fails.
+  // the line), behind 0.77 (walking up to the line at 1.5 at the Pressing speed): 2.9 m apart. The
+  // margin, 1 m, is about a third of that: a LineDefense that moved the line by less, or a defender
+  // that ignored it, fails.
   CHECK(behind.meanX > level.meanX + 1.0);
 
   // The composed parameters of the last desperate tick: the paper's three tuners are the winners.

@@ -161,7 +161,8 @@ TEST_CASE("Refused: a skill name another plugin registered; nothing of the plugi
 TEST_CASE("Refused: a skill name of the engine's built-in nodes", "[plugin][loader][refusal]") {
   Registry registry;
   registerBuiltinNodes(registry);
-  registry.add(NodeManifest{"TestAt", NodeCategory::Action, "", {}, {}, "builtin", 0, 0}, NodeFactory{});
+  registry.add(NodeManifest{"TestAt", NodeCategory::Action, "", {}, {}, "builtin", 0, 0},
+               NodeFactory{});
   Diagnostics diag;
   PluginLoader loader;
   CHECK_FALSE(loader.load(lib("counter"), registry, diag));

@@ -21,7 +21,8 @@ class BallVelocityFilter {
 };
 
 // number is 1-based, as on the field.
-void toWorldModel(const Sim& sim, int team, int number, WorldModel& out, BallVelocityFilter* filter = nullptr);
+void toWorldModel(const Sim& sim, int team, int number, WorldModel& out,
+                  BallVelocityFilter* filter = nullptr);
 void toFieldView(const Sim& sim, FieldView& out);
 libero::GameState toGameState(GameState s);
 

@@ -6,7 +6,8 @@
 namespace libero::skills {
 
 inline ParamSpec walkMaxSpeedParam() {
-  return param("walk.max_speed", 0.35, 0.05, 0.5, "m/s", "largest walking speed the skills command");
+  return param("walk.max_speed", 0.35, 0.05, 0.5, "m/s",
+               "largest walking speed the skills command");
 }
 inline ParamSpec walkMaxTurnParam() {
   return param("walk.max_turn", 1.5, 0.0, 6.0, "rad/s", "largest turn rate the skills command");
