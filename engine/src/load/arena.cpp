@@ -7,9 +7,10 @@
 namespace libero {
 
 namespace {
-char* alignUp(char* p, std::size_t align) {
+// Bytes from p to the next multiple of align.
+std::size_t padding(const char* p, std::size_t align) {
   const auto at = reinterpret_cast<std::uintptr_t>(p);
-  return p + ((align - at % align) % align);
+  return (align - at % align) % align;
 }
 }  // namespace
 
@@ -22,11 +23,12 @@ Arena::~Arena() {
 }
 
 void* Arena::allocate(std::size_t size, std::size_t align) {
-  char* p = next_ ? alignUp(next_, align) : nullptr;
-  if (!p || size > static_cast<std::size_t>(end_ - p)) {
+  // The room is measured before aligning: a chunk that a large text filled to its last byte
+  // has less room than the padding, and a pointer aligned past its end, subtracted from it,
+  // made a negative room that passed as a huge one (a heap overflow the fuzzer found).
+  if (!next_ || padding(next_, align) + size > static_cast<std::size_t>(end_ - next_))
     grow(size + align);
-    p = alignUp(next_, align);
-  }
+  char* p = next_ + padding(next_, align);
   next_ = p + size;
   return p;
 }

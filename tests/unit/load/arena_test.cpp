@@ -34,6 +34,26 @@ TEST_CASE("Arena blocks are aligned, disjoint and keep what is written in them",
   }
 }
 
+// A text larger than a chunk gets a chunk of its size and leaves a byte or so: the next block,
+// once aligned, starts past that chunk's end, and must go to a new chunk (it was placed past the
+// end: a heap overflow the fuzzer found with a 2,040-character node name; ASan checks the
+// writes).
+TEST_CASE("A block after a text that filled its chunk goes to a new chunk", "[load][arena]") {
+  for (std::size_t text : {1100u, 2040u, 5000u, 70u * 1024u})
+    for (std::size_t align : {2u, 4u, 8u, 16u}) {
+      Arena arena;
+      auto* t = static_cast<char*>(arena.allocate(text, 1));
+      std::memset(t, 'a', text);
+      auto* b = static_cast<unsigned char*>(arena.allocate(24, align));
+      REQUIRE(reinterpret_cast<std::uintptr_t>(b) % align == 0);
+      std::memset(b, 0xB5, 24);
+      CHECK((b + 24 <= reinterpret_cast<unsigned char*>(t) ||
+             b >= reinterpret_cast<unsigned char*>(t) + text));
+      for (std::size_t i = 0; i < text; ++i)
+        if (t[i] != 'a') FAIL("the text was overwritten at byte " << i);
+    }
+}
+
 namespace {
 struct TestSpec final : NodeSpec {
   std::unique_ptr<Behavior> create(const Instantiator&) const override { return nullptr; }
