@@ -204,7 +204,21 @@ class Parser {
     return ternary(pre);
   }
 
+  // Each nesting (a parenthesis, a ternary's branch) is a recursion of this parser: a limit keeps
+  // a pathological script from overflowing the stack (a fuzzer found one of 1,800 parentheses).
+  static constexpr int kMaxNesting = 200;
+  struct Nested {
+    explicit Nested(Parser& p) : parser(p) {
+      if (++parser.nesting_ > kMaxNesting)
+        throw Failure{parser.peek().offset,
+                      "the script nests deeper than " + std::to_string(kMaxNesting) + " levels"};
+    }
+    ~Nested() { --parser.nesting_; }
+    Parser& parser;
+  };
+
   std::string ternary(std::string& pre) {
+    const Nested nested(*this);
     std::string cond = binary(pre, 0);
     if (!isOp("?")) return cond;
     ++p_;
@@ -246,14 +260,21 @@ class Parser {
     return left;
   }
 
-  // `a < b < c` means a<b and b<c (§10.1 level 5); b is repeated, which is safe because BT
-  // expressions have no side effects (assignments only start statements).
+  // `a < b < c` means a<b and b<c (§10.1 level 5). A middle operand is evaluated once, into a
+  // local: repeating its text doubled the translation at every level of nested chains (a
+  // 145-character condition grew past a gigabyte, found by a fuzzer). BT expressions have no
+  // side effects (assignments only start statements), so evaluating it first changes nothing.
   std::string comparisons(std::string& pre, std::string left) {
     std::string chain;
     while (levelOf(peek()) == 2) {
       const std::string op = peek().text;
       ++p_;
       std::string right = binary(pre, 3);
+      if (levelOf(peek()) == 2) {  // `right` is the next comparison's left operand too
+        const std::string tmp = "__t" + std::to_string(++temps_);
+        pre += "local " + tmp + " = " + right + " ";
+        right = tmp;
+      }
       std::string pair = combine(op, left, right);
       chain = chain.empty() ? pair : "(" + chain + " and " + pair + ")";
       left = std::move(right);
@@ -271,11 +292,18 @@ class Parser {
     return "(" + a + " " + op + " " + b + ")";
   }
 
+  // Prefix operators in a loop, not a recursion each: `!!!...` is as deep as it is long.
   std::string unary(std::string& pre) {
-    if (isOp("-")) return ++p_, "(-" + unary(pre) + ")";
-    if (isOp("!")) return ++p_, "(not __B(" + unary(pre) + "))";
-    if (isOp("~")) return ++p_, "(~" + unary(pre) + ")";
-    return primary(pre);
+    std::string open, close;
+    for (int n = 0; isOp("-") || isOp("!") || isOp("~"); ++n) {
+      if (n == kMaxNesting)
+        fail(peek(), "at most " + std::to_string(kMaxNesting) + " prefix operators in a row");
+      const std::string& op = peek().text;
+      open += op == "-" ? "(-" : op == "!" ? "(not __B(" : "(~";
+      close.insert(0, op == "!" ? "))" : ")");
+      ++p_;
+    }
+    return open + primary(pre) + close;
   }
 
   std::string primary(std::string& pre) {
@@ -305,6 +333,7 @@ class Parser {
   std::vector<Token> t_;
   std::size_t p_ = 0;
   int temps_ = 0;
+  int nesting_ = 0;
   bool isAssignment_ = false;
 };
 

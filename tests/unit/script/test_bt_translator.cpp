@@ -39,8 +39,9 @@ TEST_CASE("BT translation: operators map to Lua and helpers", "[script][bt]") {
   CHECK(lua("-a - -b").value == "((-a) - (-b))");
   CHECK(lua("'say \"hi\"'").value == "\"say \\\"hi\\\"\"");
   CHECK(lua("a ^ b").value == "(a ~ b)");
-  CHECK(lua("a .. b + c").value == "(__cat(a, b) + c)");  // `..` binds like `+`, left to right
-  CHECK(lua("a < b < c").value == "((a < b) and (b < c))");
+  CHECK(lua("a .. b + c").value == "(__cat(a, b) + c)");    // `..` binds like `+`, left to right
+  CHECK(lua("a < b < c").statements == "local __t1 = b ");  // the middle operand, once
+  CHECK(lua("a < b < c").value == "((a < __t1) and (__t1 < c))");
   CHECK(lua("0x1F + 2.5e-2 + 3.5 + 1e3").value == "(((0x1F + 2.5e-2) + 3.5) + 1e3)");
   CHECK(lua("striker.shoot_range > 2").value == "(striker.shoot_range > 2)");
 }
@@ -99,6 +100,26 @@ TEST_CASE("BT translation: errors name the column", "[script][bt]") {
   CHECK(multi.column == 8);
 }
 
+// Inputs a fuzzer found: nesting without end overflowed the parser's stack, and nested
+// comparison chains doubled the translation at every level.
+TEST_CASE("BT translation: deep nesting is an error, chains translate in linear size",
+          "[script][bt]") {
+  const std::string open(201, '('), close(201, ')');
+  CHECK(error("a := " + open + "1" + close).message.find("nests deeper than 200 levels") !=
+        std::string::npos);
+  CHECK(error(std::string(201, '!') + "true").message.find("at most 200 prefix operators") !=
+        std::string::npos);
+  lua("a := " + std::string(150, '(') + "1" + std::string(150, ')'));  // within the limit
+  CHECK(lua("!!!!true").value == "(not __B((not __B((not __B((not __B(true))))))))");
+  // !(1<(1<( ... (1)<1)<1 ...): each chain's middle operand once, in a local.
+  std::string chain = "1";
+  for (int i = 0; i < 24; ++i) chain = "1<(" + chain + ")<1";
+  const LuaCode code = lua("!(" + chain + ")");
+  const std::size_t size = code.statements.size() + code.value.size();
+  INFO(size);
+  CHECK(size < 100 * chain.size());
+}
+
 TEST_CASE("Dialect::Auto picks BT script on BT-only operators", "[script][bt]") {
   CHECK(looksLikeBtScript("a && b"));
   CHECK(looksLikeBtScript("a || b"));
@@ -133,6 +154,9 @@ TEST_CASE("BT scripts evaluate with BT.CPP semantics", "[script][bt]") {
   CHECK(cond("a != b"));
   CHECK(cond("a == 2.0000001"));  // absolute tolerance 1.1920929e-7
   CHECK(cond("1 < a < 3"));
+  CHECK(cond("1 < a < 3 < 4"));
+  CHECK_FALSE(cond("1 < a < 2"));
+  CHECK(cond("(1 < a < 3) == (0 < b + 1 < 2)"));
   CHECK_FALSE(cond("3 < a < 5"));
   CHECK(cond("a > 1 ? flag : b"));
   CHECK(cond("0x10 == 16"));
