@@ -15,6 +15,18 @@ const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& 
     diag_.error(callSite.where, "unknown tree '" + id + "'", didYouMean(id, definitionIds()));
     return nullptr;
   }
+  // Every call expands the tree it calls: trees that each call the next twice double the
+  // program at every level (a fuzzer's 3 KB file asked for 2^30 nodes). A program past this
+  // size is refused before it takes the memory.
+  if (data_->specs.size() >= kMaxProgramNodes) {
+    if (!tooLarge_)
+      diag_.error(callSite.where,
+                  "the program expands to more than " + std::to_string(kMaxProgramNodes) +
+                      " nodes: every <SubTree> call compiles the tree it calls anew",
+                  "look for trees that call another tree several times, over several levels");
+    tooLarge_ = true;
+    return nullptr;
+  }
   if (std::find(stack_.begin(), stack_.end(), id) != stack_.end()) {
     std::string cycle;
     for (auto it = std::find(stack_.begin(), stack_.end(), id); it != stack_.end(); ++it)

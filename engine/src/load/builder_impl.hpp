@@ -177,6 +177,8 @@ class Builder final : public BuildContext {
   std::vector<std::optional<SourceLocation>> firstUse_;  // by SlotId: where the build first used it
   std::vector<PendingExpression> pending_;
   std::vector<bool> referenced_;  // by SlotId: see isReferenced
+  static constexpr std::size_t kMaxProgramNodes = 200'000;
+  bool tooLarge_ = false;  // reported once
   std::vector<std::function<void()>> whenBuilt_;
   void markReferenced(SlotId slot);
 };

@@ -2,6 +2,8 @@
 // hint and the file:line:col of the element or attribute at fault.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "support/fixtures.hpp"
 #include "unit/load/load_helpers.hpp"
 
@@ -66,6 +68,21 @@ TEST_CASE("a definition called from several places reports each of its problems 
         "test.xml:4:19: error: 'Move' has no port named 'taget' (did you mean 'target'?)\n"
         "test.xml:5:39: error: blackboard entry 'T/Sequence/S#1/k' is used here as double but it "
         "is a vec2 entry (first declared at test.xml:5:19)\n");
+}
+
+// A fuzzer's file: each tree calls the next twice, so the program doubles at every level.
+TEST_CASE("a program that expands past the node limit is refused before it takes the memory",
+          "[load][builder]") {
+  Fixture f;
+  std::string xml = "<root main_tree_to_execute=\"T0\">\n";
+  for (int i = 0; i < 24; ++i)
+    xml += "<BehaviorTree ID=\"T" + std::to_string(i) + "\"><Sequence><SubTree ID=\"T" +
+           std::to_string(i + 1) + "\"/><SubTree ID=\"T" + std::to_string(i + 1) +
+           "\"/></Sequence></BehaviorTree>\n";
+  xml += "<BehaviorTree ID=\"T24\"><AlwaysSuccess/></BehaviorTree>\n</root>";
+  const std::string errors = buildErrors(f, xml);
+  CHECK(errors.find("error: the program expands to more than 200000 nodes") != std::string::npos);
+  CHECK(std::count(errors.begin(), errors.end(), '\n') == 1);  // reported once
 }
 
 TEST_CASE("an unknown port is reported at the attribute with a suggestion", "[load][builder]") {
