@@ -55,33 +55,40 @@ bool ScriptedWorld::load(const std::string& path, BlackboardSchema& schema, Diag
       at_[tick].push_back(std::move(a));
     }
   };
-  for (const auto& kv : root) {
-    std::string key = kv.first.as<std::string>();
-    if (key == "rate")
-      rate_ = kv.second.as<double>(0);
-    else if (key == "seed")
-      seed_ = kv.second.as<std::uint64_t>(1);
-    else if (key == "initial")
-      readValues(-1, kv.second);
-    else if (key == "at") {
-      if (!kv.second.IsMap()) {
-        diag.error(at(path, kv.second), "'at' maps tick numbers to values");
-        continue;
-      }
-      for (const auto& t : kv.second) {
-        int tick = -1;
-        try {
-          tick = t.first.as<int>();
-        } catch (const YAML::Exception&) {
-          diag.error(at(path, t.first), "'" + t.first.as<std::string>() + "' is not a tick number");
+  // A key or a value of the wrong shape (a list where a name belongs) makes yaml-cpp throw from
+  // as<>: reported at its place, like any other mistake.
+  try {
+    for (const auto& kv : root) {
+      std::string key = kv.first.as<std::string>();
+      if (key == "rate")
+        rate_ = kv.second.as<double>(0);
+      else if (key == "seed")
+        seed_ = kv.second.as<std::uint64_t>(1);
+      else if (key == "initial")
+        readValues(-1, kv.second);
+      else if (key == "at") {
+        if (!kv.second.IsMap()) {
+          diag.error(at(path, kv.second), "'at' maps tick numbers to values");
           continue;
         }
-        readValues(tick, t.second);
+        for (const auto& t : kv.second) {
+          int tick = -1;
+          try {
+            tick = t.first.as<int>();
+          } catch (const YAML::Exception&) {
+            diag.error(at(path, t.first),
+                       "'" + t.first.as<std::string>() + "' is not a tick number");
+            continue;
+          }
+          readValues(tick, t.second);
+        }
+      } else {
+        diag.error(at(path, kv.first), "unknown key '" + key + "'",
+                   didYouMean(key, {"rate", "seed", "initial", "at"}));
       }
-    } else {
-      diag.error(at(path, kv.first), "unknown key '" + key + "'",
-                 didYouMean(key, {"rate", "seed", "initial", "at"}));
     }
+  } catch (const YAML::Exception& e) {
+    diag.error({path, e.mark.line + 1, e.mark.column + 1}, "expected a plain value here", e.msg);
   }
   return diag.empty();
 }

@@ -11,20 +11,23 @@ namespace libero {
 namespace fs = std::filesystem;
 
 Document readDocumentFile(const std::string& path, Diagnostics& diag) {
-  std::ifstream in(path, std::ios::binary);
+  // The type first, and only a regular file is read: an include of /dev/zero read without end.
+  const std::string ext = fs::path(path).extension().string();
+  const bool yaml = ext == ".yaml" || ext == ".yml";
+  if (!yaml && ext != ".xml") {
+    diag.error({path, 0, 0}, "unknown file type '" + ext + "'", "expected .xml, .yaml or .yml");
+    return Document{path, {}, {}, {}, {}, {}, {}};
+  }
+  std::error_code ec;
+  std::ifstream in;
+  if (fs::is_regular_file(path, ec)) in.open(path, std::ios::binary);
   if (!in) {
-    diag.error({path, 0, 0}, "cannot open file");
+    diag.error({path, 0, 0}, "cannot open file (it does not exist or is not a regular file)");
     return Document{path, {}, {}, {}, {}, {}, {}};
   }
   std::stringstream ss;
   ss << in.rdbuf();
-  std::string ext = fs::path(path).extension().string();
-  if (ext == ".yaml" || ext == ".yml") return readYaml(ss.str(), path, diag);
-  if (ext != ".xml") {
-    diag.error({path, 0, 0}, "unknown file type '" + ext + "'", "expected .xml, .yaml or .yml");
-    return Document{path, {}, {}, {}, {}, {}, {}};
-  }
-  return readXml(ss.str(), path, diag);
+  return yaml ? readYaml(ss.str(), path, diag) : readXml(ss.str(), path, diag);
 }
 
 std::vector<Document> readDocuments(const std::vector<std::string>& paths, Diagnostics& diag) {
@@ -42,7 +45,7 @@ std::vector<Document> readDocuments(const std::vector<std::string>& paths, Diagn
     fs::path canonical = fs::weakly_canonical(item.path, ec);
     std::string key = ec ? item.path : canonical.string();
     if (!seen.insert(key).second) continue;
-    if (!fs::exists(item.path)) {
+    if (!fs::exists(item.path, ec)) {  // the overload that cannot throw (a name too long)
       if (item.from.line > 0)
         diag.error(item.from, "included file '" + item.path + "' does not exist");
       else

@@ -37,23 +37,24 @@ class YamlReader {
     Document doc;
     doc.path = path_;
     doc.format = "yaml";
-    std::vector<YAML::Node> all;
+    // One document is parsed: yaml-cpp 0.7's LoadAll never ends on some inputs (a lone ","
+    // gives null documents without end, its issue 1040), so a second one is found by its marker.
+    YAML::Node root;
     try {
-      all = YAML::LoadAll(text_);
+      root = YAML::Load(text_);
     } catch (const YAML::Exception& e) {
       diag_.error(at(e.mark), "malformed YAML: " + e.msg);
       return doc;
     }
-    if (all.empty() || all.front().IsNull()) {
+    if (!root || root.IsNull()) {
       diag_.error({path_, 1, 1}, "the file is empty",
                   "expected a map with the keys libero, main, include, attributes, definitions");
       return doc;
     }
-    if (all.size() > 1) {
-      diag_.error(at(all[1].Mark()),
-                  "a definition file holds one YAML document, found " + std::to_string(all.size()));
-    }
-    topLevel(all.front(), doc);
+    if (const std::ptrdiff_t second = secondDocument(); second >= 0)
+      diag_.error(pos_.at(second),
+                  "a definition file holds one YAML document; another starts here");
+    topLevel(root, doc);
     doc.references = references_;
     return doc;
   }
@@ -137,9 +138,19 @@ class YamlReader {
 
   // One element. False (after a diagnostic) when `n` is not a node at all.
   bool node(const YAML::Node& n, int depth, NodeDef& def) {
+    if (expanded_) return false;
     def.where = at(n.Mark());
     if (depth > kMaxDepth) {
       diag_.error(def.where, "nesting deeper than " + std::to_string(kMaxDepth) + " levels");
+      return false;
+    }
+    // Every element takes a few characters of the file, unless YAML aliases (`*name`) repeat
+    // them: an alias of its own anchor, or aliases of aliases, expand without end (a fuzzer's
+    // two lines took gigabytes). More elements than characters is refused.
+    if (++elements_ > text_.size()) {
+      diag_.error(def.where, "the file expands to more elements than it has characters",
+                  "YAML aliases (*name) repeat what their anchor (&name) holds; write it out");
+      expanded_ = true;
       return false;
     }
     if (n.IsScalar()) {
@@ -259,6 +270,34 @@ class YamlReader {
     return std::nullopt;
   }
 
+  // The offset of the line that starts a second document: a `---` or content after a `...`,
+  // once the first has content; -1 if there is none.
+  std::ptrdiff_t secondDocument() const {
+    bool content = false, ended = false;
+    for (std::size_t line = 0; line < text_.size();) {
+      std::size_t end = text_.find('\n', line);
+      if (end == std::string::npos) end = text_.size();
+      const std::string_view l(text_.data() + line, end - line);
+      const auto marker = [&](std::string_view m) {
+        return l.starts_with(m) && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+      };
+      const std::size_t first = l.find_first_not_of(" \t\r");
+      const bool blank = first == std::string_view::npos || l[first] == '#';
+      if (marker("---")) {
+        if (content) return static_cast<std::ptrdiff_t>(line);
+        const std::size_t rest = l.find_first_not_of(" \t\r", 3);
+        content = rest != std::string_view::npos && l[rest] != '#';  // `--- {libero: 1}`
+      } else if (marker("...")) {
+        ended = content;
+      } else if (!blank && l[0] != '%') {
+        if (ended) return static_cast<std::ptrdiff_t>(line);
+        content = true;
+      }
+      line = end + 1;
+    }
+    return -1;
+  }
+
   SourceLocation at(const YAML::Mark& m) const {
     // yaml-cpp counts columns in bytes from 0; report characters from 1.
     if (m.line < 0 || m.column < 0) return {path_, 0, 0};
@@ -270,6 +309,8 @@ class YamlReader {
   TextPosition pos_;
   Diagnostics& diag_;
   std::size_t references_ = 0;  // see Document::references
+  std::size_t elements_ = 0;    // read so far, aliases expanded
+  bool expanded_ = false;       // past the limit: nothing more is read
 };
 
 }  // namespace

@@ -17,7 +17,18 @@ SourceLocation at(const std::string& path, const YAML::Node& n) {
   return {path, n.Mark().line + 1, n.Mark().column + 1};
 }
 
+// Whether `path` names a file, without throwing (a name too long for the file system throws
+// from the plain overload).
+bool isFile(const std::string& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec);
+}
+
 bool loadYaml(const std::string& path, YAML::Node& out, Diagnostics& diag) {
+  if (!isFile(path)) {
+    diag.error({path, 0, 0}, "cannot open file (it does not exist or is not a regular file)");
+    return false;
+  }
   try {
     out = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
@@ -25,6 +36,9 @@ bool loadYaml(const std::string& path, YAML::Node& out, Diagnostics& diag) {
     return false;
   } catch (const YAML::Exception& e) {
     diag.error({path, e.mark.line + 1, e.mark.column + 1}, "malformed YAML: " + e.msg);
+    return false;
+  } catch (const std::exception& e) {  // reading failed (I/O)
+    diag.error({path, 0, 0}, std::string("cannot read file: ") + e.what());
     return false;
   }
   if (!out.IsMap()) {
@@ -46,8 +60,15 @@ bool scalar(const std::string& path, const YAML::Node& n, const std::string& key
     diag.error(at(path, n), "'" + key + "' must be a single value");
     return false;
   }
-  out = n.as<std::string>();
+  out = n.Scalar();
   return true;
+}
+
+// A map key's text; a key that is not a plain value (`? [a]`) is reported and read as "".
+std::string keyOf(const std::string& path, const YAML::Node& k, Diagnostics& diag) {
+  if (k.IsScalar()) return k.Scalar();
+  diag.error(at(path, k), "a key must be a name, not a list or a map");
+  return {};
 }
 
 }  // namespace
@@ -59,7 +80,8 @@ bool loadRole(const std::string& path, RoleDef& role, Diagnostics& diag) {
   role.path = path;
   role.where = at(path, root);
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = keyOf(path, kv.first, diag);
+    if (key.empty()) continue;
     if (key == "role")
       scalar(path, kv.second, key, role.name, diag);
     else if (key == "main")
@@ -68,7 +90,7 @@ bool loadRole(const std::string& path, RoleDef& role, Diagnostics& diag) {
       std::string rel;
       if (scalar(path, kv.second, key, rel, diag)) {
         role.behavior = resolve(path, rel);
-        if (!fs::exists(role.behavior))
+        if (!isFile(role.behavior))
           diag.error(
               at(path, kv.second),
               "behaviour file '" + rel + "' does not exist (looked for " + role.behavior + ")");
@@ -80,8 +102,9 @@ bool loadRole(const std::string& path, RoleDef& role, Diagnostics& diag) {
       }
       for (const auto& p : kv.second) {
         std::string value;
-        if (scalar(path, p.second, p.first.as<std::string>(), value, diag))
-          role.params[p.first.as<std::string>()] = {value, at(path, p.second)};
+        const std::string name = keyOf(path, p.first, diag);
+        if (!name.empty() && scalar(path, p.second, name, value, diag))
+          role.params[name] = {value, at(path, p.second)};
       }
     } else {
       diag.error(at(path, kv.first), "unknown role setting '" + key + "'",
@@ -105,7 +128,8 @@ bool loadTeam(const std::string& path, TeamDef& team, Diagnostics& diag) {
   std::set<std::string> declared;
   YAML::Node robots;
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = keyOf(path, kv.first, diag);
+    if (key.empty()) continue;
     if (key == "team")
       scalar(path, kv.second, key, team.name, diag);
     else if (key == "tactics") {
@@ -115,11 +139,12 @@ bool loadTeam(const std::string& path, TeamDef& team, Diagnostics& diag) {
       team.assignmentWhere = at(path, kv.second);
       if (kv.second.IsMap()) {
         for (const auto& o : kv.second) {
-          std::string k = o.first.as<std::string>();
+          const std::string k = keyOf(path, o.first, diag);
+          if (k.empty()) continue;
           if (k == "rule")
-            team.assignment = o.second.as<std::string>();
+            scalar(path, o.second, k, team.assignment, diag);
           else
-            team.assignmentOptions[k] = o.second.as<std::string>();
+            scalar(path, o.second, k, team.assignmentOptions[k], diag);
         }
       } else {
         scalar(path, kv.second, key, team.assignment, diag);
@@ -135,15 +160,17 @@ bool loadTeam(const std::string& path, TeamDef& team, Diagnostics& diag) {
       for (const auto& r : kv.second) {
         RoleDef role;
         std::string rel;
-        declared.insert(r.first.as<std::string>());
-        if (!scalar(path, r.second, r.first.as<std::string>(), rel, diag)) continue;
+        const std::string key = keyOf(path, r.first, diag);
+        if (key.empty()) continue;
+        declared.insert(key);
+        if (!scalar(path, r.second, key, rel, diag)) continue;
         std::string file = resolve(path, rel);
-        if (!fs::exists(file)) {
+        if (!isFile(file)) {
           diag.error(at(path, r.second),
                      "role file '" + rel + "' does not exist (looked for " + file + ")");
           continue;
         }
-        if (loadRole(file, role, diag)) team.roles[r.first.as<std::string>()] = std::move(role);
+        if (loadRole(file, role, diag)) team.roles[key] = std::move(role);
       }
     } else if (key == "robots") {
       robots = kv.second;
@@ -164,7 +191,7 @@ bool loadTeam(const std::string& path, TeamDef& team, Diagnostics& diag) {
         continue;
       }
       robot.number = r["number"].as<int>(0);
-      robot.role = r["role"].as<std::string>();
+      if (!scalar(path, r["role"], "role", robot.role, diag)) continue;
       if (robot.number < 1 || !numbers.insert(robot.number).second)
         diag.error(robot.where, "robot numbers must be distinct and start at 1");
       if (!declared.count(robot.role))

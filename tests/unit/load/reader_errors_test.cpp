@@ -118,7 +118,21 @@ TEST_CASE("a YAML attribute given twice is an error", "[load][errors][yaml]") {
 
 TEST_CASE("a YAML definition file holds one document", "[load][errors][yaml]") {
   CHECK(yamlError("definitions: [A]\n---\ndefinitions: [B]\n") ==
-        "f.yaml:3:1: error: a definition file holds one YAML document, found 2");
+        "f.yaml:2:1: error: a definition file holds one YAML document; another starts here");
+  CHECK(yamlError("---\ndefinitions: [A]\n...\n# done\ndefinitions: [B]\n") ==
+        "f.yaml:5:1: error: a definition file holds one YAML document; another starts here");
+}
+
+// Inputs a fuzzer found: yaml-cpp 0.7 reads documents without end from a lone ",", and aliases
+// of an anchor inside itself expand without end.
+TEST_CASE("a YAML file that never ends or expands without end is an error",
+          "[load][errors][yaml]") {
+  Diagnostics diag;
+  readYaml(",", "f.yaml", diag);
+  CHECK_FALSE(diag.empty());
+  CHECK(yamlError("libero: 1\ndefinitions: [&a {Sequence: {children: [*a, *a]}}]\n")
+            .find("error: the file expands to more elements than it has characters") !=
+        std::string::npos);
 }
 
 TEST_CASE("nesting deeper than 256 levels is an error in both syntaxes", "[load][errors]") {
@@ -135,4 +149,19 @@ TEST_CASE("nesting deeper than 256 levels is an error in both syntaxes", "[load]
   for (int i = 0; i < 300; ++i) yaml += "      {Sequence: , root:\n";
   yaml += "      A" + std::string(300, '}') + "\n";
   CHECK(yamlError(yaml) == "f.yaml:259:7: error: nesting deeper than 256 levels");
+}
+
+// Inputs a fuzzer found: a device read without end, a name too long for the file system thrown
+// as an exception.
+TEST_CASE("a file that cannot be read is an error, never an exception or a hang",
+          "[load][errors]") {
+  Diagnostics diag;
+  CHECK(readDocuments({"/dev/zero"}, diag).size() == 1);
+  CHECK(diag.str().find("unknown file type") != std::string::npos);
+  Diagnostics tooLong;
+  CHECK_NOTHROW(readDocuments({std::string(300, 'A') + ".xml"}, tooLong));
+  CHECK(tooLong.str().find("file does not exist") != std::string::npos);
+  Diagnostics device;
+  readDocumentFile("/dev/null.xml", device);
+  CHECK_FALSE(device.empty());
 }

@@ -70,3 +70,30 @@ TEST_CASE("a mistake in the assignment options is reported once, not once per ro
   INFO(diag.str());
   CHECK(count(diag, "unknown option 'kep'") == 1);
 }
+
+// Inputs a fuzzer found, each of which threw out of loadRole or loadTeam.
+TEST_CASE("role and team files of the wrong shape are errors, never exceptions", "[team][files]") {
+  ReloadFiles files;
+  RoleDef role;
+  Diagnostics keys;
+  CHECK_FALSE(loadRole(files.write("keys.yaml", "? [a]\n: 1\n"), role, keys));
+  CHECK(keys.str().find("1:3: error: a key must be a name") != std::string::npos);
+  TeamDef team;
+  Diagnostics folder;
+  CHECK_FALSE(
+      loadTeam(files.write("dir.yaml", "team: T\nroles: {a: .}\nrobots: [{number: 1, role: a}]\n"),
+               team, folder));
+  CHECK(folder.str().find("role file '.' does not exist") != std::string::npos);
+  Diagnostics tooLong;
+  CHECK_NOTHROW(loadTeam(files.write("long.yaml", "team: T\nroles: {a: " + std::string(300, 'A') +
+                                                      ".yaml}\nrobots: [{number: 1, role: a}]\n"),
+                         team, tooLong));
+  CHECK(tooLong.str().find("does not exist") != std::string::npos);
+  Diagnostics option;
+  CHECK_FALSE(loadTeam(files.write("option.yaml",
+                                   "team: T\nassignment: {rule: [fixed]}\nrobots: [{number: 1, "
+                                   "role: a}]\n"),
+                       team, option));
+  CHECK(option.str().find("'rule' must be a single value") != std::string::npos);
+  CHECK_FALSE(loadRole((files.dir / "missing.yaml").string(), role, keys));
+}
