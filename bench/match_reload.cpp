@@ -112,7 +112,7 @@ void BM_MatchCycleDuringReload(benchmark::State& state) {
     return c;
   };
   std::vector<double> normal, normalTick, swapCycle, swapPoll, swapTick, idleTick;
-  std::vector<double> reloadLongest, idleLongest;
+  std::vector<double> reloadLongest, idleLongest, controlLongest, controlTick;
   RobotTicks robotTicks;
   std::vector<Cycle> reload;
   for (auto _ : state) {
@@ -133,6 +133,9 @@ void BM_MatchCycleDuringReload(benchmark::State& state) {
     robotTicks.addSwap(reload[swap]);
     reloadLongest.push_back(longest);
     idleLongest.push_back(runIdle(cycle, n, idleTick));
+    // The control: a second idle run against the first, as longest_tick_ratio compares a reload
+    // with one. Its spread is what the machine alone gives such a ratio of two maxima.
+    controlLongest.push_back(runIdle(cycle, n, controlTick));
     if (s.match->finished()) state.SkipWithError("the match ended");
   }
   const double cycleMedian = median(normal), tick = median(normalTick);
@@ -144,6 +147,7 @@ void BM_MatchCycleDuringReload(benchmark::State& state) {
   state.counters["swap_robot_tick_ratio"] = robotTicks.worstSwapRatio();
   state.counters["build_tick_ratio"] = tick / median(idleTick);
   state.counters["longest_tick_ratio"] = median(reloadLongest) / median(idleLongest);
+  state.counters["idle_longest_tick_ratio"] = median(controlLongest) / median(idleLongest);
   state.counters["cycles_per_reload"] =
       static_cast<double>(normal.size() + 2 * swapCycle.size()) / state.iterations();
 }

@@ -160,7 +160,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
   // a tick is short enough for one preemption to be most of a mean).
   std::vector<double> normalTick, swapTick, beforeSwapTick, afterSwapTick, idleTick;
   RobotTicks robotTicks;
-  std::vector<double> reloadLongest, idleLongest;
+  std::vector<double> reloadLongest, idleLongest, controlLongest, controlTick;
   std::vector<Cycle> reload;
   for (auto _ : state) {
     runReload(editor, cycle, reload);
@@ -193,6 +193,9 @@ void BM_CycleDuringReload(benchmark::State& state) {
     reloadCycles += static_cast<long>(n);
     // The baseline: as many cycles with nothing to reload.
     idleLongest.push_back(runIdle(cycle, n, idleTick));
+    // The control: a second idle run against the first, as longest_tick_ratio compares a reload
+    // with one. Its spread is what the machine alone gives such a ratio of two maxima.
+    controlLongest.push_back(runIdle(cycle, n, controlTick));
   }
   const double reloads = static_cast<double>(state.iterations());
   const double mean = normal / static_cast<double>(std::max(1L, normalCycles));
@@ -212,8 +215,9 @@ void BM_CycleDuringReload(benchmark::State& state) {
   // Robot ticks. tick_us: a normal cycle's longest; the swap cycle's and its neighbours' against
   // it. swap_robot_tick_ratio: each robot's median tick in the swap cycle against its own in the
   // normal cycles, the worst robot's (RobotTicks). longest_tick_ratio: issue #10's figure, the
-  // longest tick of a reload against the longest of as many idle cycles; build_tick_ratio: a
-  // normal cycle's tick against an idle one's.
+  // longest tick of a reload against the longest of as many idle cycles, and
+  // idle_longest_tick_ratio the same for two idle runs, its control; build_tick_ratio: a normal
+  // cycle's tick against an idle one's.
   const double tick = median(normalTick), idle = median(idleTick);
   state.counters["tick_us"] = 1e6 * tick;
   state.counters["idle_tick_us"] = 1e6 * idle;
@@ -223,6 +227,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
   state.counters["after_swap_tick_ratio"] = median(afterSwapTick) / tick;
   state.counters["build_tick_ratio"] = tick / idle;
   state.counters["longest_tick_ratio"] = median(reloadLongest) / median(idleLongest);
+  state.counters["idle_longest_tick_ratio"] = median(controlLongest) / median(idleLongest);
 }
 BENCHMARK(BM_CycleDuringReload)->Unit(benchmark::kMillisecond);
 
