@@ -35,6 +35,7 @@ class ControlServer {
   };
   int listen_ = -1;
   std::string path_;
+  unsigned long long device_ = 0, inode_ = 0;  // of the socket file this server made
   std::vector<Client> clients_;
 };
 

@@ -18,7 +18,7 @@ const NodeSpec* Builder::compileReference(const std::string& id, const NodeDef& 
   // Every call expands the tree it calls: trees that each call the next twice double the
   // program at every level (a fuzzer's 3 KB file asked for 2^30 nodes). A program past this
   // size is refused before it takes the memory.
-  if (data_->specs.size() >= kMaxProgramNodes) {
+  if (data_->specs.size() - specsBefore_ >= kMaxProgramNodes) {
     if (!tooLarge_)
       diag_.error(callSite.where,
                   "the program expands to more than " + std::to_string(kMaxProgramNodes) +

@@ -42,6 +42,7 @@ void Builder::compileAlone(const std::string& id, const NodeDef& def) {
   const NodeDef callSite{
       "SubTree", def.where, {{"ID", id, def.where}, {"_autoremap", "true", def.where}}, {}};
   pushScope(id, {}, false);
+  specsBefore_ = data_->specs.size();  // the node limit is each definition's, checked alone
   compileReference(id, callSite, id);
   popScope();
 }

@@ -178,7 +178,8 @@ class Builder final : public BuildContext {
   std::vector<PendingExpression> pending_;
   std::vector<bool> referenced_;  // by SlotId: see isReferenced
   static constexpr std::size_t kMaxProgramNodes = 200'000;
-  bool tooLarge_ = false;  // reported once
+  bool tooLarge_ = false;        // reported once
+  std::size_t specsBefore_ = 0;  // specs made before the definition being compiled alone
   std::vector<std::function<void()>> whenBuilt_;
   void markReferenced(SlotId slot);
 };

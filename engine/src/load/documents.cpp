@@ -21,7 +21,7 @@ Document readDocumentFile(const std::string& path, Diagnostics& diag) {
   std::error_code ec;
   std::ifstream in;
   if (fs::is_regular_file(path, ec)) in.open(path, std::ios::binary);
-  if (!in) {
+  if (!in.is_open()) {
     diag.error({path, 0, 0}, "cannot open file (it does not exist or is not a regular file)");
     return Document{path, {}, {}, {}, {}, {}, {}};
   }

@@ -144,15 +144,7 @@ class YamlReader {
       diag_.error(def.where, "nesting deeper than " + std::to_string(kMaxDepth) + " levels");
       return false;
     }
-    // Every element takes a few characters of the file, unless YAML aliases (`*name`) repeat
-    // them: an alias of its own anchor, or aliases of aliases, expand without end (a fuzzer's
-    // two lines took gigabytes). More elements than characters is refused.
-    if (++elements_ > text_.size()) {
-      diag_.error(def.where, "the file expands to more elements than it has characters",
-                  "YAML aliases (*name) repeat what their anchor (&name) holds; write it out");
-      expanded_ = true;
-      return false;
-    }
+    if (!withinBudget(def.where)) return false;
     if (n.IsScalar()) {
       def.tag = n.Scalar();
       return true;
@@ -195,6 +187,7 @@ class YamlReader {
 
   // One key of a node's body: children, root, the attributes escape, or an attribute.
   void entry(const YAML::Node& k, const YAML::Node& v, int depth, NodeDef& def, bool& hasChildren) {
+    if (!withinBudget(def.where)) return;  // attributes repeated by an alias count too
     if (!k.IsScalar()) {
       diag_.error(at(k.Mark()),
                   std::string("an attribute name must be a scalar, found ") + typeName(k));
@@ -270,11 +263,25 @@ class YamlReader {
     return std::nullopt;
   }
 
+  // Every element and attribute takes a few characters of the file, unless YAML aliases
+  // (`*name`) repeat them: an alias of its own anchor, or aliases of aliases, expand without end
+  // (a fuzzer's two lines took gigabytes). More of them than characters is refused, once.
+  bool withinBudget(const SourceLocation& where) {
+    if (expanded_) return false;
+    if (++elements_ <= text_.size()) return true;
+    diag_.error(where, "the file expands to more elements than it has characters",
+                "YAML aliases (*name) repeat what their anchor (&name) holds; write it out");
+    expanded_ = true;
+    return false;
+  }
+
   // The offset of the line that starts a second document: a `---` or content after a `...`,
   // once the first has content; -1 if there is none.
   std::ptrdiff_t secondDocument() const {
     bool content = false, ended = false;
-    for (std::size_t line = 0; line < text_.size();) {
+    // A byte order mark, which yaml-cpp skips, is not content.
+    const std::size_t start = text_.starts_with("\xEF\xBB\xBF") ? 3 : 0;
+    for (std::size_t line = start; line < text_.size();) {
       std::size_t end = text_.find('\n', line);
       if (end == std::string::npos) end = text_.size();
       const std::string_view l(text_.data() + line, end - line);
@@ -309,7 +316,7 @@ class YamlReader {
   TextPosition pos_;
   Diagnostics& diag_;
   std::size_t references_ = 0;  // see Document::references
-  std::size_t elements_ = 0;    // read so far, aliases expanded
+  std::size_t elements_ = 0;    // elements and attributes read so far, aliases expanded
   bool expanded_ = false;       // past the limit: nothing more is read
 };
 

@@ -235,9 +235,11 @@ bool Reloader::reloadAll(std::string& message, std::ostream& log) {
   writeLog(log);
   // The reply is one line: a rejection names every problem there too, so that whoever asked
   // sees them without the match's output.
-  if (!swapped)
+  if (!swapped) {
     for (std::size_t i = 0; i < lastErrors_.items().size(); ++i)
       message += (i == 0 ? ": " : "; ") + lastErrors_.items()[i].str();
+    std::replace(message.begin(), message.end(), '\n', ' ');  // a quoted name may hold one
+  }
   return swapped;
 }
 

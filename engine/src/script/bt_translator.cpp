@@ -204,12 +204,14 @@ class Parser {
     return ternary(pre);
   }
 
-  // Each nesting (a parenthesis, a ternary's branch) is a recursion of this parser: a limit keeps
-  // a pathological script from overflowing the stack (a fuzzer found one of 1,800 parentheses).
-  static constexpr int kMaxNesting = 200;
+  // Each nesting (a parenthesis, a ternary's branch) is a recursion of this parser, and a level
+  // of Lua's, which stops at about 200 (C stack overflow): limits below Lua's keep a pathological
+  // script from overflowing the stack (a fuzzer found one of 1,800 parentheses) and give the
+  // author this parser's message. The script itself is the first level.
+  static constexpr int kMaxNesting = 100, kMaxPrefixOperators = 50;
   struct Nested {
     explicit Nested(Parser& p) : parser(p) {
-      if (++parser.nesting_ > kMaxNesting)
+      if (++parser.nesting_ > kMaxNesting + 1)
         throw Failure{parser.peek().offset,
                       "the script nests deeper than " + std::to_string(kMaxNesting) + " levels"};
     }
@@ -296,8 +298,9 @@ class Parser {
   std::string unary(std::string& pre) {
     std::string open, close;
     for (int n = 0; isOp("-") || isOp("!") || isOp("~"); ++n) {
-      if (n == kMaxNesting)
-        fail(peek(), "at most " + std::to_string(kMaxNesting) + " prefix operators in a row");
+      if (n == kMaxPrefixOperators)
+        fail(peek(),
+             "at most " + std::to_string(kMaxPrefixOperators) + " prefix operators in a row");
       const std::string& op = peek().text;
       open += op == "-" ? "(-" : op == "!" ? "(not __B(" : "(~";
       close.insert(0, op == "!" ? "))" : ")");

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/un.h>
 #include <unistd.h>
 
@@ -39,6 +40,17 @@ std::string ControlServer::defaultPath() {
   return "/tmp/libero-" + std::to_string(::getuid()) + ".sock";
 }
 
+namespace {
+// Whether a server answers at `addr`: the socket file of a run that ended refuses.
+bool answers(const sockaddr_un& addr) {
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return false;
+  const bool live = ::connect(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) == 0;
+  ::close(fd);
+  return live;
+}
+}  // namespace
+
 bool ControlServer::open(const std::string& path, std::string& error) {
   close();
   sockaddr_un addr;
@@ -48,12 +60,21 @@ bool ControlServer::open(const std::string& path, std::string& error) {
     error = std::string("socket: ") + std::strerror(errno);
     return false;
   }
+  // Another match on the same socket (the default one is per user) is not taken over: its
+  // commands would come here, and its end would remove this one's socket.
+  if (answers(addr)) {
+    error = "another process listens on " + path + " (a running match?); choose another socket";
+    ::close(fd);
+    return false;
+  }
   ::unlink(path.c_str());  // a stale socket of an earlier run
   if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(fd, 4) != 0) {
     error = "cannot listen on " + path + ": " + std::strerror(errno);
     ::close(fd);
     return false;
   }
+  struct stat made {};
+  if (::stat(path.c_str(), &made) == 0) device_ = made.st_dev, inode_ = made.st_ino;
   listen_ = fd;
   path_ = path;
   return true;
@@ -64,7 +85,10 @@ void ControlServer::close() {
   clients_.clear();
   if (listen_ >= 0) {
     ::close(listen_);
-    ::unlink(path_.c_str());
+    // Only the file this server made: another may have replaced it since.
+    struct stat now {};
+    if (::stat(path_.c_str(), &now) == 0 && now.st_dev == device_ && now.st_ino == inode_)
+      ::unlink(path_.c_str());
   }
   listen_ = -1;
 }

@@ -64,7 +64,7 @@ bool TeamRuntime::build(Diagnostics& diag, std::uint64_t matchSeed) {
     robots_.push_back(std::move(robot));
   }
   diag.appendOnce(ruleErrors);
-  if (diag.size() != before) {
+  if (diag.size() != before || !ruleErrors.empty()) {  // diag may hold the same error already
     robots_.clear();
     return false;
   }

@@ -76,11 +76,13 @@ void readMocks(const YAML::Node& n, const std::string& file, ScenarioData& d, Di
     if (e["skill"] && e["path"])
       diag.error(at(file, e["path"]), "a mock replaces either a skill or a path");
     if (e["skill"]) {
-      if (auto t = text(e["skill"], file, "skill", diag))
-        m->skill = m->label = *t, m->where = at(file, e["skill"]);
+      auto t = text(e["skill"], file, "skill", diag);
+      if (!t) continue;  // reported: a mock of no skill would only be reported again
+      m->skill = m->label = *t, m->where = at(file, e["skill"]);
     } else if (e["path"]) {
-      if (auto t = text(e["path"], file, "path", diag))
-        m->pattern = m->label = *t, m->where = at(file, e["path"]);
+      auto t = text(e["path"], file, "path", diag);
+      if (!t) continue;
+      m->pattern = m->label = *t, m->where = at(file, e["path"]);
     } else {
       diag.error(m->where, "a mock needs 'skill' (a node kind) or 'path' (a node path pattern)");
       continue;

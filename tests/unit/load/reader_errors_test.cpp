@@ -161,7 +161,11 @@ TEST_CASE("a file that cannot be read is an error, never an exception or a hang"
   Diagnostics tooLong;
   CHECK_NOTHROW(readDocuments({std::string(300, 'A') + ".xml"}, tooLong));
   CHECK(tooLong.str().find("file does not exist") != std::string::npos);
+  // A device under a file name of the right type: refused before anything is read.
+  libero::test::TempDir dir;
+  const std::string zero = dir.path("z.xml");
+  std::filesystem::create_symlink("/dev/zero", zero);
   Diagnostics device;
-  readDocumentFile("/dev/null.xml", device);
-  CHECK_FALSE(device.empty());
+  readDocumentFile(zero, device);
+  CHECK(device.str().find("not a regular file") != std::string::npos);
 }

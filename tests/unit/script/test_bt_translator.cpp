@@ -104,13 +104,17 @@ TEST_CASE("BT translation: errors name the column", "[script][bt]") {
 // comparison chains doubled the translation at every level.
 TEST_CASE("BT translation: deep nesting is an error, chains translate in linear size",
           "[script][bt]") {
-  const std::string open(201, '('), close(201, ')');
-  CHECK(error("a := " + open + "1" + close).message.find("nests deeper than 200 levels") !=
+  const std::string open(101, '('), close(101, ')');
+  CHECK(error("a := " + open + "1" + close).message.find("nests deeper than 100 levels") !=
         std::string::npos);
-  CHECK(error(std::string(201, '!') + "true").message.find("at most 200 prefix operators") !=
+  CHECK(error(std::string(51, '!') + "true").message.find("at most 50 prefix operators") !=
         std::string::npos);
-  lua("a := " + std::string(150, '(') + "1" + std::string(150, ')'));  // within the limit
   CHECK(lua("!!!!true").value == "(not __B((not __B((not __B((not __B(true))))))))");
+  // The most the translator takes, Lua takes too: its message, not Lua's, says what is wrong.
+  test::ScriptWorld w;
+  CHECK(w.compile(std::string(100, '(') + "1 < 2" + std::string(100, ')'), ExpressionUse::Condition,
+                  Dialect::BtScript));
+  CHECK(w.compile(std::string(50, '!') + "true", ExpressionUse::Condition, Dialect::BtScript));
   // !(1<(1<( ... (1)<1)<1 ...): each chain's middle operand once, in a local.
   std::string chain = "1";
   for (int i = 0; i < 24; ++i) chain = "1<(" + chain + ")<1";

@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 #include <future>
 #include <thread>
 
@@ -106,6 +108,23 @@ TEST_CASE("control: reload runs the reload action and reports its result", "[tea
   };
   CHECK(c.ask("reload") == "ok reloaded striker");
   CHECK(c.ask("dance").rfind("error bad command 'dance'; commands:", 0) == 0);
+}
+
+TEST_CASE("control: a second server does not take over a live socket, and a stale one is reused",
+          "[team][control]") {
+  TempDir dir;
+  const std::string path = (dir.path / "m.sock").string();
+  std::string error;
+  {
+    ControlServer first, second;
+    REQUIRE(first.open(path, error));
+    CHECK_FALSE(second.open(path, error));
+    CHECK(error.find("another process listens on " + path) != std::string::npos);
+    second.close();  // made nothing: the first's socket stays
+    CHECK(std::filesystem::exists(path));
+  }
+  ControlServer again;  // the first closed: its socket is gone, the path is free
+  CHECK(again.open(path, error));
 }
 
 TEST_CASE("control: a client that cannot connect gets a clear error", "[team][control]") {
