@@ -6,6 +6,7 @@
 #include <libero/params.hpp>
 #include <libero/registry.hpp>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,12 @@ class Program {
   // or null when `node` is not this program's: what a hot reload puts in place of a changed
   // node, made without the rest of the program.
   std::unique_ptr<Behavior> instantiate(const NodeInfo& node) const;
+  // Calls `range` with each block of this program's memory that a tick of an instance of the
+  // subtree at `node` reads (port bindings and literals, in the program, not in the instance):
+  // what a hot reload prefetches before a fresh subtree's first tick. Nothing when `node` is not
+  // this program's.
+  void tickMemory(const NodeInfo& node,
+                  const std::function<void(const void*, std::size_t)>& range) const;
 
   const std::string& mainId() const;
   // Every node, in pre-order of the main behaviour (subtrees expanded).

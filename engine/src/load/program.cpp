@@ -70,9 +70,10 @@ std::unique_ptr<Behavior> Program::instantiate(const std::string& id) const {
   return Instantiator(*data_).make(*it->second);
 }
 
-std::unique_ptr<Behavior> Program::instantiate(const NodeInfo& node) const {
-  // Down from the root by pre-order index: the child to follow is the last one at or before it.
-  const NodeSpec* at = data_->root;
+namespace {
+// The spec of `node` in the main behaviour, or null: down from the root by pre-order index, the
+// child to follow is the last one at or before it.
+const NodeSpec* specAt(const NodeSpec* at, const NodeInfo& node) {
   while (at && &at->info != &node) {
     const NodeSpec* next = nullptr;
     for (const NodeSpec* c : at->children()) {
@@ -81,7 +82,32 @@ std::unique_ptr<Behavior> Program::instantiate(const NodeInfo& node) const {
     }
     at = next;
   }
+  return at;
+}
+}  // namespace
+
+std::unique_ptr<Behavior> Program::instantiate(const NodeInfo& node) const {
+  const NodeSpec* at = specAt(data_->root, node);
   return at ? Instantiator(*data_).make(*at) : nullptr;
+}
+
+void Program::tickMemory(const NodeInfo& node,
+                         const std::function<void(const void*, std::size_t)>& range) const {
+  std::vector<const NodeSpec*> stack;
+  if (const NodeSpec* at = specAt(data_->root, node)) stack.push_back(at);
+  while (!stack.empty()) {
+    const NodeSpec* s = stack.back();
+    stack.pop_back();
+    s->tickMemory(range);
+    // In pre-order, as the builder laid the specs out in the arena.
+    for (auto c = s->children().rbegin(); c != s->children().rend(); ++c) stack.push_back(*c);
+  }
+}
+
+void KindSpec::tickMemory(const std::function<void(const void*, std::size_t)>& range) const {
+  range(ports().data(), ports().size_bytes());
+  for (const PortBinding& p : ports())
+    if (const Value* v = p.literalValue()) range(v, sizeof(Value));
 }
 
 bool Program::defines(const std::string& id) const { return data_->definitions.count(id) > 0; }

@@ -259,15 +259,29 @@ void warmPlan(const EditPlan& plan, const Program& from, WarmList& out) {
 }
 
 void warmEdit(const InstanceEdit& edit, WarmList& out) {
-  // A fresh node: its first lines (the parts of Behavior the edit reads and writes).
-  auto fresh = [&](const Behavior* b) { out.add(b, sizeof(Behavior)); };
+  // A fresh node: its object, from the start of the most derived one. Its size is not known
+  // here; the first lines hold what the tick reads of every node kind shipped (a prefetch past
+  // the object's end costs a line, never a fault).
+  constexpr std::size_t kObjectBytes = 3 * WarmList::kLine;
+  auto fresh = [&](const Behavior* b) { out.add(dynamic_cast<const void*>(b), kObjectBytes); };
   out.object(&edit);
   out.items(edit.subtrees);
-  for (const auto& s : edit.subtrees) fresh(s.get());
+  // Each fresh subtree whole, as its first tick reads it: every node's object, its children's
+  // pointers, its pre/post-conditions, and in the new program its port bindings and literals.
+  // The worker wrote all of them, so the loop thread's first tick found each in the other core's
+  // cache, one after the other (docs/reload.md, "Where they stand").
+  for (std::size_t k = 0; k < edit.subtrees.size(); ++k) {
+    forEachNode(*edit.subtrees[k], [&](const Behavior& b, int) {
+      fresh(&b);
+      out.add(b.children().data(), b.children().size_bytes());
+      out.object(b.hooks());
+    });
+    const Program& to = *edit.plan->to;
+    to.tickMemory(*to.nodes()[edit.plan->replaces[k].fresh],
+                  [&](const void* p, std::size_t bytes) { out.add(p, bytes); });
+  }
   out.items(edit.graftParents);
-  for (const Behavior* b : edit.graftParents) fresh(b);
   out.items(edit.adopters);
-  for (const Behavior* b : edit.adopters) fresh(b);
   out.add(edit.unused.data(), edit.unused.capacity() * sizeof(edit.unused[0]));
 }
 

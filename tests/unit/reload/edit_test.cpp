@@ -383,3 +383,34 @@ TEST_CASE("reload: the swap's warm list names every cache line a range touches, 
   w.add(buffer, 0);
   CHECK(w.size() == 3);
 }
+
+TEST_CASE("reload: what a fresh subtree's first tick reads of the program is what the swap warms",
+          "[reload]") {
+  Fixture f;
+  auto program = build(f, R"(<root><BehaviorTree ID="M"><Sequence><Sleep msec="250"/>)"
+                          R"(<Sequence><Sleep msec="500"/></Sequence></Sequence>)"
+                          R"(</BehaviorTree></root>)");
+  // Below the root, in pre-order: the first Sleep's binding and literal, then the inner
+  // Sequence's Sleep's.
+  std::vector<std::int64_t> literals;
+  std::size_t ranges = 0;
+  auto collect = [&](const void* p, std::size_t bytes) {
+    if (bytes == 0) return;  // a node without ports
+    ++ranges;
+    if (bytes == sizeof(Value))
+      literals.push_back(std::get<std::int64_t>(*static_cast<const Value*>(p)));
+  };
+  program->tickMemory(*program->nodes()[1], collect);
+  CHECK(ranges == 4);  // two binding arrays, two literals
+  CHECK(literals == std::vector<std::int64_t>{250, 500});
+
+  literals.clear();
+  ranges = 0;
+  program->tickMemory(*program->nodes()[3], collect);  // the inner Sequence: its Sleep only
+  CHECK(literals == std::vector<std::int64_t>{500});
+
+  auto other = build(f, R"(<root><BehaviorTree ID="M"><Sleep msec="1"/></BehaviorTree></root>)");
+  ranges = 0;
+  program->tickMemory(*other->nodes()[0], collect);  // not this program's node
+  CHECK(ranges == 0);
+}
