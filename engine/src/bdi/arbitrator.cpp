@@ -13,6 +13,12 @@ std::unique_ptr<Behavior> ArbitratorSpec::create(const Instantiator& in) const {
   return std::make_unique<Arbitrator>(*this, in.makeChildren(*this));
 }
 
+// An arbitrator reads every option's conditions on every tick.
+void ArbitratorSpec::tickMemory(const MemoryRange& range) const {
+  range(this, sizeof(*this));
+  range(options.data(), options.size() * sizeof(ArbitratorOptionSpec));
+}
+
 Arbitrator::Arbitrator(const ArbitratorSpec& spec, std::vector<std::unique_ptr<Behavior>> children)
     : Behavior(spec.info), spec_(&spec) {
   setChildren(std::move(children));

@@ -61,6 +61,7 @@ struct ArbitratorSpec : NodeSpec {
   // Reserved before any option is compiled: the builder keeps pointers to the script slots.
   std::vector<ArbitratorOptionSpec> options;
   std::unique_ptr<Behavior> create(const Instantiator& in) const override;
+  void tickMemory(const MemoryRange& range) const override;
 };
 
 }  // namespace libero

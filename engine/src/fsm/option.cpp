@@ -32,6 +32,18 @@ std::unique_ptr<Behavior> OptionSpec::create(const Instantiator& in) const {
   return std::make_unique<Option>(*this, in.makeChildren(*this));
 }
 
+// An option reads its spec's tables on every call: the state, its transitions, the common one.
+void OptionSpec::tickMemory(const MemoryRange& range) const {
+  auto items = [&](const auto& v) { range(v.data(), v.size() * sizeof(v[0])); };
+  range(this, sizeof(*this));
+  items(states);
+  for (const StateSpec& s : states) items(s.transitions);
+  items(common);
+  items(arguments);
+  items(constants);
+  items(variables);
+}
+
 Option::Option(const OptionSpec& spec, std::vector<std::unique_ptr<Behavior>> children)
     : Behavior(spec.info),
       spec_(&spec),

@@ -79,6 +79,7 @@ struct OptionSpec : NodeSpec {
   std::vector<VariableSpec> variables;
   BuiltinSlots builtins;
   std::unique_ptr<Behavior> create(const Instantiator& in) const override;
+  void tickMemory(const MemoryRange& range) const override;
 };
 
 }  // namespace libero

@@ -104,7 +104,7 @@ void Program::tickMemory(const NodeInfo& node,
   }
 }
 
-void KindSpec::tickMemory(const std::function<void(const void*, std::size_t)>& range) const {
+void KindSpec::tickMemory(const MemoryRange& range) const {
   range(ports().data(), ports().size_bytes());
   for (const PortBinding& p : ports())
     if (const Value* v = p.literalValue()) range(v, sizeof(Value));

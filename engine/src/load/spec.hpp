@@ -45,9 +45,8 @@ struct NodeSpec {
   // outside the arena.
   virtual bool ownsMemory() const { return true; }
   // What an instance's tick reads of this spec outside the instance (Program::tickMemory).
-  virtual void tickMemory(const std::function<void(const void*, std::size_t)>& range) const {
-    (void)range;
-  }
+  using MemoryRange = std::function<void(const void*, std::size_t)>;
+  virtual void tickMemory(const MemoryRange& range) const { (void)range; }
 
   std::span<const NodeSpec* const> children() const { return {childAt_, childCount_}; }
   // The children, when they are known at once: an array of exactly their number in `arena`.
@@ -88,7 +87,7 @@ struct KindSpec : NodeSpec {
       if (const Value* v = p.literalValue()) std::destroy_at(v);
   }
   std::unique_ptr<Behavior> create(const Instantiator& in) const override;
-  void tickMemory(const std::function<void(const void*, std::size_t)>& range) const override;
+  void tickMemory(const MemoryRange& range) const override;
   bool ownsMemory() const override {
     for (const PortBinding& p : ports())
       if (p.literalValue()) return true;

@@ -260,8 +260,9 @@ void warmPlan(const EditPlan& plan, const Program& from, WarmList& out) {
 
 void warmEdit(const InstanceEdit& edit, WarmList& out) {
   // A fresh node: its object, from the start of the most derived one. Its size is not known
-  // here; the first lines hold what the tick reads of every node kind shipped (a prefetch past
-  // the object's end costs a line, never a fault).
+  // here: three lines hold the Behavior base and the ports and state of most node kinds; a bigger
+  // object's further lines come when it ticks. A prefetch past an object's end costs a line of
+  // cache, never a fault.
   constexpr std::size_t kObjectBytes = 3 * WarmList::kLine;
   auto fresh = [&](const Behavior* b) { out.add(dynamic_cast<const void*>(b), kObjectBytes); };
   out.object(&edit);

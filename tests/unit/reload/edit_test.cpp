@@ -414,3 +414,30 @@ TEST_CASE("reload: what a fresh subtree's first tick reads of the program is wha
   program->tickMemory(*other->nodes()[0], collect);  // not this program's node
   CHECK(ranges == 0);
 }
+
+TEST_CASE("reload: a fresh state machine or arbitrator names its tables among what its tick reads",
+          "[reload]") {
+  Fixture f;
+  auto program = build(f, R"(<root main_tree_to_execute="T"><BehaviorTree ID="T"><Sequence>
+      <SubTree ID="M"/><SubTree ID="P"/></Sequence></BehaviorTree>
+    <StateMachine ID="M">
+      <InitialState name="a"><Transition><Goto state="b"/></Transition></InitialState>
+      <State name="b"><Action><Act name="B"/></Action></State>
+    </StateMachine>
+    <Arbitrator ID="P" policy="finish_plan">
+      <Option name="Left" invoke="true"><Act name="L"/></Option>
+      <Option name="Right" invoke="true"><Act name="R"/></Option>
+    </Arbitrator></root>)");
+  auto ranges = [&](std::string_view id) {
+    std::size_t n = 0;
+    for (const NodeInfo* node : program->nodes())
+      if (node->id() == id)
+        program->tickMemory(*node, [&](const void*, std::size_t bytes) { n += bytes > 0; });
+    return n;
+  };
+  // Every Act below: its `value` port's binding and default literal.
+  // The machine: its spec, its states, state a's transition, and Act B.
+  CHECK(ranges("M") == 3 + 2);
+  // The arbitrator: its spec, its options, and Acts L and R.
+  CHECK(ranges("P") == 2 + 2 * 2);
+}
