@@ -136,7 +136,7 @@ int params(const Opts& o) {
   std::unique_ptr<Tactics> tactics;
   if (!tacticsPath.empty())
     tactics = Tactics::load(tacticsPath, session.schema, session.params, diag);
-  if (hasRole && diag.empty()) session.build({role.behavior}, role.main, diag);
+  if (hasRole && diag.empty()) session.build({role.behavior}, role.main, diag, role.mainWhere);
   if (!diag.empty() || !world.check(session.schema, diag)) {
     std::cerr << diag.str();
     return 1;

@@ -51,6 +51,13 @@ std::string range(const ParamSpec& p) {
   return "[" + num(p.min) + ", " + num(p.max) + "]";
 }
 
+// " (one of: a, b, c)" for a port with choices.
+std::string choices(const PortSpec& p) {
+  std::string s;
+  for (const auto& c : p.choices) s += (s.empty() ? " (one of: " : ", ") + c;
+  return s.empty() ? s : s + ")";
+}
+
 void printNode(std::ostream& out, const NodeManifest& m) {
   out << m.id << "  (" << toString(m.category) << ", " << m.plugin << ")\n";
   if (!m.description.empty()) out << "    " << m.description << "\n";
@@ -60,7 +67,7 @@ void printNode(std::ostream& out, const NodeManifest& m) {
     for (const auto& p : m.ports)
       t.row({std::string(toString(p.direction)), p.name, std::string(toString(p.type)),
              p.defaultValue ? "default " + *p.defaultValue : std::string("required"),
-             p.description});
+             p.description + choices(p)});
     t.print(out, "      ");
   }
   if (!m.params.empty()) {

@@ -44,10 +44,11 @@ void Session::loadLuaSkills() {
 }
 
 std::shared_ptr<const Program> Session::build(const std::vector<std::string>& files,
-                                              const std::string& main, Diagnostics& diag) {
+                                              const std::string& main, Diagnostics& diag,
+                                              const SourceLocation& mainWhere) {
   auto docs = readDocuments(files, diag);
   if (!diag.empty()) return nullptr;
-  return buildProgram(registry, schema, params, docs, main, diag);
+  return buildProgram(registry, schema, params, docs, main, mainWhere, diag);
 }
 
 }  // namespace libero::cli

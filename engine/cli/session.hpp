@@ -20,8 +20,10 @@ class Session {
   // those folders is loaded as a Lua skill, so a skill written in Lua needs no compiler.
   Session();
   // Reads the files (with includes) and builds `main`; null with diagnostics on error.
+  // `mainWhere`: where `main` was written, when not in the files (a role file's `main:`).
   std::shared_ptr<const Program> build(const std::vector<std::string>& files,
-                                       const std::string& main, Diagnostics& diag);
+                                       const std::string& main, Diagnostics& diag,
+                                       const SourceLocation& mainWhere = {});
   Registry registry;
   PluginLoader plugins;
   std::vector<std::string> luaSkills;  // the Lua skill files loaded from the plugin folders

@@ -19,6 +19,12 @@ struct PortSpec {
   // No default means the port is required (a load error when missing).
   std::optional<std::string> defaultValue;
   std::string description;
+  // For a string input: the only values a literal may take (checked when the program is built,
+  // with a did-you-mean); empty: any. A port bound to an entry is checked by the skill.
+  std::vector<std::string> choices;
+  // For an output: a literal names the entry, as `{name}` does (BT.CPP's SetBlackboard
+  // `output_key="k"`). Otherwise an output takes only `{key}`.
+  bool literalNamesEntry = false;
 };
 
 // What kind of node an ID names. Action and Condition are leaves (skills); the others are
@@ -44,6 +50,10 @@ struct NodeManifest {
 PortSpec inputPort(std::string name, ValueType type, std::string description = {},
                    std::optional<std::string> defaultValue = std::nullopt);
 PortSpec outputPort(std::string name, ValueType type, std::string description = {},
+                    std::optional<std::string> defaultValue = std::nullopt);
+// A string input that takes one of `choices` (PortSpec::choices).
+PortSpec choicePort(std::string name, std::vector<std::string> choices,
+                    std::string description = {},
                     std::optional<std::string> defaultValue = std::nullopt);
 ParamSpec param(std::string name, double defaultValue, double min, double max, std::string unit,
                 std::string description);

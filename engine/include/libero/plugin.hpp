@@ -20,7 +20,7 @@
 // inline function's meaning, or of the signature of a function a plugin calls. Additions that
 // leave every existing layout and signature as it was (a new free function, a new class) do not
 // need a bump. The loader refuses a plugin whose ABI differs, before it calls any of its code.
-#define LIBERO_PLUGIN_ABI 3
+#define LIBERO_PLUGIN_ABI 4
 
 // Marks the entry point visible: plugins are built with hidden visibility.
 #define LIBERO_PLUGIN_EXPORT __attribute__((visibility("default")))

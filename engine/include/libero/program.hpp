@@ -58,5 +58,12 @@ std::shared_ptr<const Program> buildProgram(const Registry& registry, Blackboard
                                             ParamTable& params,
                                             const std::vector<Document>& documents,
                                             const std::string& main, Diagnostics& diag);
+// The same, with where `main` was written (a role file's `main:`): the place of the error when no
+// definition has that ID.
+std::shared_ptr<const Program> buildProgram(const Registry& registry, BlackboardSchema& schema,
+                                            ParamTable& params,
+                                            const std::vector<Document>& documents,
+                                            const std::string& main,
+                                            const SourceLocation& mainWhere, Diagnostics& diag);
 
 }  // namespace libero

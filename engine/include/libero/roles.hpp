@@ -30,6 +30,7 @@ struct RoleDef {
   std::string path;      // the role file
   std::string behavior;  // the behaviour file, resolved against the role file's folder
   std::string main;
+  SourceLocation mainWhere;  // the `main:` value; line 0 without one
   struct Setting {
     std::string value;
     SourceLocation where;

@@ -28,16 +28,37 @@ const PortSpec* NodeManifest::port(std::string_view name) const {
   return nullptr;
 }
 
+namespace {
+PortSpec port(std::string name, PortDirection direction, ValueType type, std::string description,
+              std::optional<std::string> defaultValue) {
+  PortSpec p;
+  p.name = std::move(name);
+  p.direction = direction;
+  p.type = type;
+  p.defaultValue = std::move(defaultValue);
+  p.description = std::move(description);
+  return p;
+}
+}  // namespace
+
 PortSpec inputPort(std::string name, ValueType type, std::string description,
                    std::optional<std::string> defaultValue) {
-  return {std::move(name), PortDirection::Input, type, std::move(defaultValue),
-          std::move(description)};
+  return port(std::move(name), PortDirection::Input, type, std::move(description),
+              std::move(defaultValue));
+}
+
+PortSpec choicePort(std::string name, std::vector<std::string> choices, std::string description,
+                    std::optional<std::string> defaultValue) {
+  PortSpec p = inputPort(std::move(name), ValueType::String, std::move(description),
+                         std::move(defaultValue));
+  p.choices = std::move(choices);
+  return p;
 }
 
 PortSpec outputPort(std::string name, ValueType type, std::string description,
                     std::optional<std::string> defaultValue) {
-  return {std::move(name), PortDirection::Output, type, std::move(defaultValue),
-          std::move(description)};
+  return port(std::move(name), PortDirection::Output, type, std::move(description),
+              std::move(defaultValue));
 }
 
 ParamSpec param(std::string name, double defaultValue, double min, double max, std::string unit,

@@ -232,10 +232,12 @@ void Builder::addDocuments(const std::vector<Document>& docs) {
 // only definition. Several definitions without a main are an error, unless `library` allows them
 // (`main` is left empty then). False after an error.
 bool Builder::chooseMain(const std::vector<Document>& docs, const std::string& mainName,
-                         bool library, std::string& main) {
+                         bool library, std::string& main, const SourceLocation& mainWhere) {
   main = mainName;
   // Where the main behaviour was named, for the error when it does not exist.
-  SourceLocation where{docs.empty() ? std::string() : docs.front().path, 1, 1};
+  SourceLocation where =
+      mainWhere.line > 0 ? mainWhere
+                         : SourceLocation{docs.empty() ? std::string() : docs.front().path, 1, 1};
   if (main.empty()) {
     for (const auto& d : docs)
       if (!d.mainTree.empty()) {

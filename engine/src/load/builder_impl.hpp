@@ -15,6 +15,10 @@
 
 namespace libero {
 
+// How to write a literal of `type`, for the types whose form is not obvious ("write x;y"); empty
+// for the others.
+std::string literalForm(ValueType type);
+
 // Whether an attribute name can be a port (starts with a letter).
 bool isPortName(std::string_view name);
 // The blackboard key a port's or a remap's text names: `{key}`, `{=}` or `=` (the port's own
@@ -44,7 +48,9 @@ class Builder final : public BuildContext {
 
   void addDocuments(const std::vector<Document>& docs);
   // Compiles `main` (or the only/main definition); returns the finished program, or null.
-  std::shared_ptr<const Program> build(const std::vector<Document>& docs, const std::string& main);
+  // `mainWhere`: where `main` was named outside the documents, if it was (line 0: it was not).
+  std::shared_ptr<const Program> build(const std::vector<Document>& docs, const std::string& main,
+                                       const SourceLocation& mainWhere = {});
   // `libero check`: the main as build() compiles it, then every definition of the documents
   // read from `files` that it does not reach (builder_check.cpp).
   CheckSummary check(const std::vector<Document>& docs, const std::vector<std::string>& files,
@@ -145,10 +151,12 @@ class Builder final : public BuildContext {
   void applyModel(const std::string& id, const NodeDef& callSite,
                   std::map<std::string, Remap>& remaps, bool autoremap);
   // Error paths, cold: marked so that compileNode, which calls them, stays as it was inlined.
+  [[gnu::cold]] void reportChoice(const NodeManifest& manifest, const PortSpec& port,
+                                  const std::string& text, const SourceLocation& where);
   [[gnu::cold]] void reportUnknownKind(const NodeDef& def, const std::string& id);
   [[gnu::cold]] void checkBelowUnknown(const NodeDef& def, std::string_view path);
   bool chooseMain(const std::vector<Document>& docs, const std::string& mainName, bool library,
-                  std::string& main);
+                  std::string& main, const SourceLocation& mainWhere = {});
   void compileAlone(const std::string& id, const NodeDef& def);
   void compilePending();
   void finish();
@@ -174,6 +182,7 @@ class Builder final : public BuildContext {
   // its own.
   std::unordered_set<const NodeDef*> reached_;
   std::unordered_set<std::string> reportedClashes_;      // see declareChecked
+  std::unordered_set<std::string> reportedLiterals_;     // remap literals reported (literalSlot)
   std::vector<std::optional<SourceLocation>> firstUse_;  // by SlotId: where the build first used it
   std::vector<PendingExpression> pending_;
   std::vector<bool> referenced_;  // by SlotId: see isReferenced

@@ -10,6 +10,12 @@
 
 namespace libero {
 
+std::string literalForm(ValueType type) {
+  return type == ValueType::Vec2    ? "write x;y"
+         : type == ValueType::Pose2 ? "write x;y;theta"
+                                    : std::string();
+}
+
 bool isPortName(std::string_view name) {
   // An ASCII letter, as BT.CPP port names start: std::isalpha is a call into the C library
   // (and depends on the locale), for every attribute of every node.
@@ -93,6 +99,8 @@ std::span<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const No
       } else {
         b.bindSlot(key(*k, port.type, where));
       }
+    } else if (port.literalNamesEntry && !text.empty()) {
+      b.bindSlot(key(text, port.type, where));
     } else if (port.direction != PortDirection::Input) {
       // Suggest the key the author probably meant: the literal itself when it looks like a key.
       const bool looksLikeKey =
@@ -103,18 +111,30 @@ std::span<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const No
           where,
           "output port '" + port.name + "' of '" + manifest.id + "' needs a blackboard reference",
           "write " + port.name + "=\"{" + (looksLikeKey ? text : port.name) + "}\"");
+    } else if (!port.choices.empty() &&
+               std::find(port.choices.begin(), port.choices.end(), text) == port.choices.end()) {
+      reportChoice(manifest, port, text, where);
     } else if (auto v = parseLiteral(port.type, text)) {
       b.bindLiteral(new (specMemory(sizeof(Value), alignof(Value))) Value(std::move(*v)));
     } else {
       diag_.error(where,
                   "'" + text + "' is not a valid " + std::string(toString(port.type)) +
                       " for port '" + port.name + "' of '" + manifest.id + "'",
-                  port.type == ValueType::Vec2    ? "write x;y"
-                  : port.type == ValueType::Pose2 ? "write x;y;theta"
-                                                  : std::string());
+                  literalForm(port.type));
     }
   }
   return {bindings, bound};
+}
+
+void Builder::reportChoice(const NodeManifest& manifest, const PortSpec& port,
+                           const std::string& text, const SourceLocation& where) {
+  std::string list;
+  for (std::size_t i = 0; i < port.choices.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == port.choices.size() ? " or " : ", ") + port.choices[i];
+  diag_.error(where,
+              "'" + text + "' is not a value of port '" + port.name + "' of '" + manifest.id +
+                  "': expected " + list,
+              didYouMean(text, port.choices));
 }
 
 void Builder::expression(const std::string& text, const SourceLocation& where, ExpressionUse use,
@@ -222,10 +242,11 @@ void Builder::finish() {
 }
 
 std::shared_ptr<const Program> Builder::build(const std::vector<Document>& docs,
-                                              const std::string& mainName) {
+                                              const std::string& mainName,
+                                              const SourceLocation& mainWhere) {
   addDocuments(docs);
   std::string main;
-  if (!chooseMain(docs, mainName, false, main)) return nullptr;
+  if (!chooseMain(docs, mainName, false, main, mainWhere)) return nullptr;
   data_->mainId = main;
   data_->root = compileReference(main, *definition(main), main);
   finish();
@@ -252,9 +273,17 @@ std::shared_ptr<const Program> buildProgram(const Registry& registry, Blackboard
                                             ParamTable& params,
                                             const std::vector<Document>& documents,
                                             const std::string& main, Diagnostics& diag) {
+  return buildProgram(registry, schema, params, documents, main, {}, diag);
+}
+
+std::shared_ptr<const Program> buildProgram(const Registry& registry, BlackboardSchema& schema,
+                                            ParamTable& params,
+                                            const std::vector<Document>& documents,
+                                            const std::string& main,
+                                            const SourceLocation& mainWhere, Diagnostics& diag) {
   Diagnostics local;
   Builder builder(registry, schema, params, local);
-  auto program = builder.build(documents, main);
+  auto program = builder.build(documents, main, mainWhere);
   // Each problem once: a definition called from several places is compiled at each, and
   // reports its own mistakes (same place, same words) at each.
   diag.appendOnce(local);

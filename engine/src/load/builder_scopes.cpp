@@ -147,8 +147,13 @@ SlotId Builder::literalSlot(const std::string& local, const Remap& remap, ValueT
   }
   auto v = parseLiteral(t, remap.literal);
   if (!v) {
-    diag_.error(remap.where, "'" + remap.literal + "' is not a valid " + std::string(toString(t)),
-                "it is used as " + std::string(toString(t)) + " at " + where.str());
+    // Once, at its first typed use: every other use of the literal meets the same mistake.
+    if (reportedLiterals_.insert(remap.where.str()).second) {
+      const std::string form = literalForm(t);
+      diag_.error(remap.where, "'" + remap.literal + "' is not a valid " + std::string(toString(t)),
+                  (form.empty() ? std::string() : form + "; ") + "it is used as " +
+                      std::string(toString(t)) + " at " + where.str());
+    }
     return kNoSlot;
   }
   SlotId id = declareChecked(local, t, Scope::Subtree, where);

@@ -205,7 +205,8 @@ std::unique_ptr<ReloadResult> rebuild(std::unique_ptr<ReloadJob> job) {
       const std::size_t before = r->errors.size();
       auto docs = readDocuments({ru.def.behavior}, r->errors);
       if (r->errors.size() != before) continue;
-      auto p = buildProgram(*u.registry, *u.schema, *u.params, docs, ru.def.main, r->errors);
+      auto p = buildProgram(*u.registry, *u.schema, *u.params, docs, ru.def.main, ru.def.mainWhere,
+                            r->errors);
       if (!p) continue;
       describe(*p, ru.def, ru.files, ru.kinds);
       ru.program = holding(std::move(p), u.params, u.registry);

@@ -22,7 +22,8 @@ bool TeamRuntime::build(Diagnostics& diag, std::uint64_t matchSeed) {
   for (const auto& [key, role] : def_.roles) {
     auto docs = readDocuments({role.behavior}, diag);
     if (diag.size() != before) continue;
-    if (auto p = buildProgram(registry_, schema_, params_, docs, role.main, diag)) built[key] = p;
+    if (auto p = buildProgram(registry_, schema_, params_, docs, role.main, role.mainWhere, diag))
+      built[key] = p;
   }
   if (diag.size() != before) return false;
   // Every role's params, also of roles no robot starts with, are checked now: a swap later

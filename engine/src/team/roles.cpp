@@ -84,9 +84,9 @@ bool loadRole(const std::string& path, RoleDef& role, Diagnostics& diag) {
     if (key.empty()) continue;
     if (key == "role")
       scalar(path, kv.second, key, role.name, diag);
-    else if (key == "main")
-      scalar(path, kv.second, key, role.main, diag);
-    else if (key == "behavior" || key == "behaviour") {
+    else if (key == "main") {
+      if (scalar(path, kv.second, key, role.main, diag)) role.mainWhere = at(path, kv.second);
+    } else if (key == "behavior" || key == "behaviour") {
       std::string rel;
       if (scalar(path, kv.second, key, rel, diag)) {
         role.behavior = resolve(path, rel);

@@ -185,7 +185,10 @@ bool buildScenario(ScenarioData& d, const Registry* base, Diagnostics& diag) {
   if (d.hasRole) {
     if (!loadRole(d.rolePath, d.role, diag)) return false;
     d.behaviorFiles = {d.role.behavior};
-    if (d.main.empty()) d.main = d.role.main;
+    if (d.main.empty()) {
+      d.main = d.role.main;
+      d.mainWhere = d.role.mainWhere;
+    }
   }
   if (!d.tacticsPath.empty()) {
     d.tactics = Tactics::load(d.tacticsPath, d.schema, d.paramTable, diag);
@@ -209,7 +212,8 @@ bool buildScenario(ScenarioData& d, const Registry* base, Diagnostics& diag) {
   Registry builtins;
   if (!base) registerBuiltinNodes(builtins);
   d.registry = makeMockRegistry(base ? *base : builtins, d.mocks, documents);
-  d.program = buildProgram(d.registry, d.schema, d.paramTable, documents, d.main, diag);
+  d.program =
+      buildProgram(d.registry, d.schema, d.paramTable, documents, d.main, d.mainWhere, diag);
   if (!d.program) return false;
 
   d.scripts = makeLuaScriptCompiler();

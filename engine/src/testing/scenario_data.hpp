@@ -91,6 +91,7 @@ struct ScenarioData {
   // What runs.
   std::vector<std::string> behaviorFiles;
   std::string main;
+  SourceLocation mainWhere;  // where `main` was written (the scenario's or its role's)
   std::string rolePath, tacticsPath;
   RoleDef role;
   bool hasRole = false;

@@ -56,7 +56,10 @@ void readRunSection(const YAML::Node& n, const std::string& file, ScenarioData& 
     }
   }
   if (n["main"]) {
-    if (auto m = text(n["main"], file, "main", diag)) d.main = *m;
+    if (auto m = text(n["main"], file, "main", diag)) {
+      d.main = *m;
+      d.mainWhere = at(file, n["main"]);
+    }
   }
   if (n["tactics"]) {
     if (auto t = existingFile(n["tactics"], file, "tactics", diag)) d.tacticsPath = *t;

@@ -57,7 +57,7 @@ void registerStateConditions(Registry& r) {
   r.addSkill<Penalized>(conditionManifest("Penalized", "The robot is penalized"));
   r.addSkill<GameStateIs>(conditionManifest(
       "GameStateIs", "The game is in the named state",
-      {inputPort("state", ValueType::String, "initial, ready, set, playing or finished")}));
+      {choicePort("state", {kStateNames.begin(), kStateNames.end()}, "the game state")}));
 }
 
 }  // namespace libero::skills

@@ -16,7 +16,11 @@ namespace {
 // A harness running `xml` on a world with the robot at `self` and, when given, its own fresh
 // sighting of the ball at `ball`.
 struct Case {
-  explicit Case(const std::string& xml) : h(registerConditionSkills) { REQUIRE(h.load(xml)); }
+  explicit Case(const std::string& xml) : h(registerConditionSkills) {
+    const bool loaded = h.load(xml);
+    INFO(h.diag.str());
+    REQUIRE(loaded);
+  }
   Case& self(const Pose2& p) {
     h.world.self = p;
     return *this;
@@ -126,9 +130,14 @@ TEST_CASE("GameStateIs compares the game state by name", "[skills][conditions]")
   CHECK(r.tick() == Status::Success);
 }
 
-TEST_CASE("GameStateIs with an unknown state name fails with a did-you-mean error",
+TEST_CASE("GameStateIs: an unknown state name is a load error, or from an entry a run-time one",
           "[skills][conditions]") {
-  Case c(R"(<GameStateIs state="plying"/>)");
+  SkillHarness literal(registerConditionSkills);
+  CHECK_FALSE(literal.load(R"(<GameStateIs state="plying"/>)"));
+  CHECK_THAT(literal.diag.str(), Catch::Contains("'plying' is not a value of port 'state'") &&
+                                     Catch::Contains("did you mean 'playing'?"));
+  Case c(R"(<Sequence><SetBlackboard output_key="{wanted}" value="plying"/>)"
+         R"(<GameStateIs state="{wanted}"/></Sequence>)");
   CHECK(c.tick() == Status::Failure);
   REQUIRE(c.h.errors.size() == 1);
   CHECK_THAT(c.h.errors[0],

@@ -114,6 +114,24 @@ TEST_CASE("a literal that does not parse as the port's type is reported at the a
         "test.xml:2:56: error: '1.5' is not a valid int for port 'count' of 'Move'\n");
 }
 
+TEST_CASE("a literal outside a port's choices is reported with the choices and a suggestion",
+          "[load][builder]") {
+  Fixture f;
+  NodeKind kind = *f.registry.find("Check");
+  kind.manifest.id = "IsState";
+  kind.manifest.ports = {choicePort("state", {"ready", "set", "playing"})};
+  REQUIRE(f.registry.add(kind));
+  CHECK(buildErrors(f,
+                    "<root><BehaviorTree ID=\"M\"><Sequence>\n"
+                    "  <IsState state=\"redy\"/><IsState state=\"set\"/>\n"
+                    "  <IsState state=\"{wanted}\"/><IsState state=\"halftime\"/>\n"
+                    "</Sequence></BehaviorTree></root>") ==
+        "test.xml:2:12: error: 'redy' is not a value of port 'state' of 'IsState': expected "
+        "ready, set or playing (did you mean 'ready'?)\n"
+        "test.xml:3:39: error: 'halftime' is not a value of port 'state' of 'IsState': expected "
+        "ready, set or playing\n");
+}
+
 TEST_CASE("valid literals of every type load", "[load][builder]") {
   Fixture f;
   CHECK(f.load(

@@ -38,12 +38,12 @@ struct SkillRig {
   }
   void bind(const std::string& port, PortDirection dir, ValueType type, const std::string& key) {
     PortBinding& b = ports.emplace_back();
-    b.spec = &portSpecs.emplace_back(PortSpec{port, dir, type, {}, {}});
+    b.spec = &portSpecs.emplace_back(PortSpec{port, dir, type, {}, {}, {}, false});
     b.bindSlot(w.slot(key, type));
   }
   void literal(const std::string& port, ValueType type, Value v) {
     PortBinding& b = ports.emplace_back();
-    b.spec = &portSpecs.emplace_back(PortSpec{port, PortDirection::Input, type, {}, {}});
+    b.spec = &portSpecs.emplace_back(PortSpec{port, PortDirection::Input, type, {}, {}, {}, false});
     b.bindLiteral(&literals.emplace_back(std::move(v)));
   }
   Behavior& make(const std::string& id) {

@@ -71,6 +71,24 @@ TEST_CASE("a mistake in the assignment options is reported once, not once per ro
   CHECK(count(diag, "unknown option 'kep'") == 1);
 }
 
+TEST_CASE("a role's main behaviour that is not defined is reported at the role file's main:",
+          "[team][files]") {
+  Fixture f;
+  ReloadFiles files;
+  files.write("tree.xml", kTree);
+  const std::string path =
+      files.write("striker.yaml", "role: Striker\nbehavior: tree.xml\nmain: N\n");
+  TeamDef def;
+  def.name = "T";
+  Diagnostics diag;
+  REQUIRE(loadRole(path, def.roles["striker"], diag));
+  def.robots.push_back({1, "striker", {}});
+  TeamRuntime team(0, def, f.registry);
+  CHECK_FALSE(team.build(diag));
+  CHECK(diag.str() ==
+        path + ":3:7: error: main behaviour 'N' is not defined (did you mean 'M'?)\n");
+}
+
 // Inputs a fuzzer found, each of which threw out of loadRole or loadTeam.
 TEST_CASE("role and team files of the wrong shape are errors, never exceptions", "[team][files]") {
   ReloadFiles files;

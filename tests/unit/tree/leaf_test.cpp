@@ -74,13 +74,15 @@ TEST_CASE("SetBlackboard: an unwritten source fails", "[tree][setbb]") {
   CHECK(f.tick() == Status::Failure);
 }
 
-TEST_CASE("SetBlackboard: output_key must be a {key} reference",
+TEST_CASE("SetBlackboard: output_key=\"k\" names the entry k, as BT.CPP writes it; so does {k}",
           "[tree][setbb][load][difference]") {
   Fixture f;
-  CHECK_FALSE(f.load(libero::test::bt("\n<SetBlackboard value=\"1\" output_key=\"target\"/>")));
-  CHECK_THAT(f.diag.str(), Catch::Contains("test.xml:2:") &&
-                               Catch::Contains("needs a blackboard reference") &&
-                               Catch::Contains("write output_key=\"{target}\""));
+  load(f,
+       "<Sequence><SetBlackboard value=\"2\" output_key=\"target\"/>"
+       "<SetBlackboard value=\"{target}\" output_key=\"{copy}\"/></Sequence>");
+  CHECK(f.tick() == Status::Success);
+  CHECK(f.blackboard->value(f.schema.find("target")) == Value(std::int64_t{2}));
+  CHECK(f.blackboard->value(f.schema.find("copy")) == Value(std::int64_t{2}));
 }
 
 TEST_CASE("SetBlackboard: writing a string again does not allocate once capacity is reached",

@@ -1,6 +1,7 @@
 // SetBlackboard (BT.CPP §4.4): writes `value` into the entry named by output_key and succeeds.
-// Libero resolves ports when the program is built, so output_key="{k}" writes the entry k
-// (BT.CPP reads k to find the name of the entry to write; docs/trees.md lists the difference).
+// output_key="k" names the entry k, as in BT.CPP. Libero resolves ports when the program is
+// built, so output_key="{k}" writes the entry k too (BT.CPP reads k to find the name of the entry
+// to write; docs/trees.md lists the difference).
 // A literal value is converted to the entry's type (an untyped entry gets an int, a double or a
 // string, whichever the whole text is); value="{src}" copies src, converting numbers exactly.
 #include "tree/nodes.hpp"
@@ -103,10 +104,12 @@ class SetBlackboard final : public TreeNode {
 }  // namespace
 
 NodeKind setBlackboardNode() {
+  // output_key="k", as BT.CPP and Groot2 write it, names the entry k; so does "{k}".
+  PortSpec out = outputPort("output_key", ValueType::Any, "the entry to write: k or {k}");
+  out.literalNamesEntry = true;
   return kindOf<SetBlackboard>(leafManifest(
       "SetBlackboard", NodeCategory::Action, "Writes value into the entry output_key and succeeds",
-      {inputPort("value", ValueType::Any, "a literal, or {key} to copy an entry"),
-       outputPort("output_key", ValueType::Any, "the entry to write, as {key}")}));
+      {inputPort("value", ValueType::Any, "a literal, or {key} to copy an entry"), out}));
 }
 
 }  // namespace libero
