@@ -5,6 +5,7 @@
 
 #include "load/text_position.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace libero {
@@ -18,7 +19,7 @@ constexpr int kMaxDepth = 256;
 class XmlReader {
  public:
   XmlReader(const std::string& text, const std::string& path, Diagnostics& diag)
-      : buffer_(text), pos_(text, path), diag_(diag) {}
+      : text_(text), buffer_(text), pos_(text, path), diag_(diag) {}
 
   Document read() {
     Document doc;
@@ -33,6 +34,18 @@ class XmlReader {
     pugi::xml_parse_result r = xml.load_buffer_inplace(buffer_.data(), buffer_.size(),
                                                        pugi::parse_default, pugi::encoding_utf8);
     if (!r) {
+      if (r.status == pugi::status_end_element_mismatch) {
+        // pugixml points at the end tag's name, and names neither element: the end tag is named
+        // from the text.
+        const std::size_t begin = std::min(static_cast<std::size_t>(r.offset), text_.size());
+        const std::size_t end = text_.find_first_of(" \t\r\n>", begin);
+        const std::string name = text_.substr(begin, std::min(end, begin + 64) - begin);
+        diag_.error(
+            pos_.at(r.offset),
+            "malformed XML: the end tag </" + name + "> does not close the element open here",
+            "an element opened before it is not closed, or this end tag is misspelt");
+        return doc;
+      }
       diag_.error(pos_.at(r.offset), std::string("malformed XML: ") + r.description());
       return doc;
     }
@@ -127,6 +140,7 @@ class XmlReader {
     return name - begin;
   }
 
+  const std::string& text_;  // as read, for error messages: buffer_ is parsed in place
   std::string buffer_;  // parsed in place: pugixml writes terminators and decoded values into it
   TextPosition pos_;
   Diagnostics& diag_;

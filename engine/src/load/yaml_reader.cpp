@@ -9,8 +9,11 @@
 
 #include "load/text_position.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <optional>
 #include <set>
+#include <tuple>
 
 namespace libero {
 
@@ -69,6 +72,20 @@ class YamlReader {
     }
     static const std::vector<std::string> keys = {"libero", "main", "include", "attributes",
                                                   "definitions"};
+    // The other YAML files of a team, given where definitions were expected: one error that
+    // says which command reads them, not one per key.
+    for (const auto& [first, what, command] :
+         {std::tuple{"role", "a role file", "libero params"},
+          std::tuple{"team", "a team file", "libero match --home"},
+          std::tuple{"scenario", "a scenario", "libero test"}}) {
+      if (root[first] && !root["definitions"]) {
+        diag_.error(
+            at(root.Mark()),
+            std::string("this is ") + what + " (it has '" + first + ":'), not a definition file",
+            std::string("check it with ") + command + " " + pos_.file().str());
+        return;
+      }
+    }
     std::set<std::string> seen;
     for (auto it = root.begin(); it != root.end(); ++it) {
       const YAML::Node k = it->first;
@@ -173,12 +190,16 @@ class YamlReader {
     } else if (tagValue.IsMap() && single) {
       for (auto b = tagValue.begin(); b != tagValue.end(); ++b)
         entry(b->first, b->second, depth, def, hasChildren);
+    } else if (tagValue.IsMap()) {
+      // Keys under the tag and keys beside it: usually one key indented one level too few.
+      diag_.error(at(tagValue.Mark()), "'" + def.tag + "' has keys both under it and beside it",
+                  "write its attributes and children: either all indented under '" + def.tag +
+                      ":' or all at the level of '" + def.tag + "'");
     } else if (!tagValue.IsNull()) {
       diag_.error(at(tagValue.Mark()),
                   "the value of '" + def.tag +
                       "' must be its ID, or a map of attributes and children, found " +
-                      typeName(tagValue) +
-                      (single ? "" : " (a map is only allowed when the tag is the only key)"),
+                      typeName(tagValue),
                   tagValue.IsSequence() ? "put child nodes under children:" : "");
     }
     for (++it; it != n.end(); ++it) entry(it->first, it->second, depth, def, hasChildren);
@@ -241,6 +262,21 @@ class YamlReader {
     if (def.attribute(name)) {
       diag_.error(at(k.Mark()), "duplicate attribute '" + name + "'",
                   "first given at " + def.attribute(name)->where.str());
+      return;
+    }
+    // A node is a map or a kind's name, which starts with a capital (ApproachBall).
+    auto looksLikeNode = [](const YAML::Node& item) {
+      if (item.IsMap()) return true;
+      if (!item.IsScalar() || item.Scalar().empty()) return false;
+      return std::isupper(static_cast<unsigned char>(item.Scalar()[0])) != 0;
+    };
+    if (v.IsSequence() && v.size() > 0 && std::all_of(v.begin(), v.end(), looksLikeNode)) {
+      // A list of what reads as nodes under another key: a misspelt or misplaced `children:`.
+      std::string hint = didYouMean(name, {"children"});
+      diag_.error(
+          at(k.Mark()),
+          "'" + def.tag + "' has no attribute '" + name + "', and its value is a list of nodes",
+          hint.empty() ? "child nodes go under children:" : hint);
       return;
     }
     if (auto s = scalar(v, "attribute '" + name + "'")) {

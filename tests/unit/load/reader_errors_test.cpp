@@ -23,8 +23,14 @@ std::string xmlError(const std::string& text) {
 
 TEST_CASE("malformed XML is reported with pugixml's message at its position",
           "[load][errors][xml]") {
+  CHECK(xmlError("<root>\n  <BehaviorTree ID=\"M\">\n    <Act x=1/>\n  </BehaviorTree>\n</root>") ==
+        "f.xml:3:12: error: malformed XML: Error parsing element attribute");
+}
+
+TEST_CASE("an end tag that closes the wrong element is named", "[load][errors][xml]") {
   CHECK(xmlError("<root>\n  <BehaviorTree ID=\"M\">\n    <Act>\n  </BehaviorTree>\n</root>") ==
-        "f.xml:4:5: error: malformed XML: Start-end tags mismatch");
+        "f.xml:4:5: error: malformed XML: the end tag </BehaviorTree> does not close the element "
+        "open here (an element opened before it is not closed, or this end tag is misspelt)");
 }
 
 TEST_CASE("the XML document element must be <root>", "[load][errors][xml]") {
@@ -71,6 +77,19 @@ TEST_CASE("an unknown top-level YAML key is reported with a suggestion", "[load]
         "f.yaml:1:9: error: unsupported format version (write libero: 1)");
 }
 
+TEST_CASE("a role, team or scenario file read as definitions says which command reads it",
+          "[load][errors][yaml]") {
+  CHECK(yamlError("role: Striker\nbehavior: striker.xml\nparams: {a: 1}\n") ==
+        "f.yaml:1:1: error: this is a role file (it has 'role:'), not a definition file (check "
+        "it with libero params f.yaml)");
+  CHECK(yamlError("# the team\nteam: Libero\nroles: {}\n") ==
+        "f.yaml:2:1: error: this is a team file (it has 'team:'), not a definition file (check it "
+        "with libero match --home f.yaml)");
+  CHECK(yamlError("scenario: kick\nrun: {behavior: s.xml}\n") ==
+        "f.yaml:1:1: error: this is a scenario (it has 'scenario:'), not a definition file (check "
+        "it with libero test f.yaml)");
+}
+
 TEST_CASE("a YAML node must be a name or a map", "[load][errors][yaml]") {
   CHECK(yamlError("definitions:\n  - [A, B]\n") ==
         "f.yaml:2:5: error: a node must be a name or a map whose first key is its tag, found a "
@@ -98,6 +117,19 @@ TEST_CASE("YAML children must be a list, root a single node, and only one of the
   CHECK(
       yamlError("definitions:\n  - BehaviorTree: T\n    root: A\n    children: [B]\n") ==
       "f.yaml:4:5: error: 'BehaviorTree' has children twice (use either root: or children:, once)");
+}
+
+TEST_CASE("YAML keys both under a tag and beside it, and a misspelt children:, say what to write",
+          "[load][errors][yaml]") {
+  CHECK(yamlError("definitions:\n  - Sequence:\n      name: s\n    children: [A]\n") ==
+        "f.yaml:3:7: error: 'Sequence' has keys both under it and beside it (write its attributes "
+        "and children: either all indented under 'Sequence:' or all at the level of 'Sequence')");
+  CHECK(yamlError("definitions:\n  - Sequence:\n    childs: [A, {B: {x: 1}}]\n") ==
+        "f.yaml:3:5: error: 'Sequence' has no attribute 'childs', and its value is a list of nodes "
+        "(child nodes go under children:)");
+  CHECK(yamlError("definitions:\n  - Sequence:\n    childen: [A]\n") ==
+        "f.yaml:3:5: error: 'Sequence' has no attribute 'childen', and its value is a list of "
+        "nodes (did you mean 'children'?)");
 }
 
 TEST_CASE("a YAML attribute value must be a scalar", "[load][errors][yaml]") {
