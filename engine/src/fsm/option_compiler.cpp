@@ -22,15 +22,30 @@ std::optional<StateKind> stateKindOf(const std::string& tag) {
   return std::nullopt;
 }
 
+// "a, b, c", for hints that list what is allowed.
+std::string listOf(const std::vector<std::string>& names) {
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
 void rejectAttributes(const NodeDef& def, const std::vector<std::string>& allowed,
                       Diagnostics& diag) {
   for (const auto& a : def.attributes) {
     if (std::find(allowed.begin(), allowed.end(), a.name) != allowed.end()) continue;
-    std::string list;
-    for (const auto& n : allowed) list += (list.empty() ? "" : ", ") + n;
-    diag.error(a.where, "<" + def.tag + "> has no attribute '" + a.name + "'",
-               list.empty() ? "it takes no attributes" : "its attributes: " + list);
+    std::string hint = didYouMean(a.name, allowed);
+    if (hint.empty())
+      hint = allowed.empty() ? "it takes no attributes" : "its attributes: " + listOf(allowed);
+    diag.error(a.where, "<" + def.tag + "> has no attribute '" + a.name + "'", hint);
   }
+}
+
+// Whether `def` has an attribute that is a misspelling of `name` (reported by rejectAttributes):
+// the attribute is then not missing as well.
+bool misspelt(const NodeDef& def, const std::string& name) {
+  return std::any_of(def.attributes.begin(), def.attributes.end(), [&](const AttributeDef& a) {
+    return a.name != name && !didYouMean(a.name, {name}).empty();
+  });
 }
 
 }  // namespace
@@ -183,12 +198,14 @@ void OptionCompiler::compileGoto(const NodeDef& g, const std::string& path, Goto
   rejectAttributes(g, {"state", "if"}, diag);
   const AttributeDef* state = g.attribute("state");
   if (!state) {
-    diag.error(g.where, "<Goto> needs a state attribute naming the target state");
+    if (!misspelt(g, "state"))
+      diag.error(g.where, "<Goto> needs a state attribute naming the target state");
   } else if (auto it = stateIndex_.find(state->value); it == stateIndex_.end()) {
     std::vector<std::string> names;
     for (const auto& [n, i] : stateIndex_) names.push_back(n);
+    std::string hint = didYouMean(state->value, names);
     diag.error(state->where, "unknown state '" + state->value + "' in state machine '" + id_ + "'",
-               didYouMean(state->value, names));
+               hint.empty() ? "its states: " + listOf(names) : hint);
   } else {
     out.target = it->second;
   }

@@ -30,9 +30,11 @@ void checkAttributes(const NodeDef& decl, std::initializer_list<std::string_view
       ok = ok || a.name == n;
       list += (list.empty() ? "" : ", ") + std::string(n);
     }
-    if (!ok)
+    if (!ok) {
+      std::string hint = didYouMean(a.name, {allowed.begin(), allowed.end()});
       diag.error(a.where, "<" + decl.tag + "> has no attribute '" + a.name + "'",
-                 "its attributes: " + list);
+                 hint.empty() ? "its attributes: " + list : hint);
+    }
   }
 }
 

@@ -197,7 +197,10 @@ class LuaScriptCompiler final : public ScriptCompiler {
       loc.line += line - 1;
       loc.column = 0;
     }
-    diag.error(loc, "syntax error: " + error);
+    // The text quoted as unknown names are ("... in 'ball_seen =='"): the location is the
+    // attribute's, which may hold a long script.
+    const std::string quoted = text.size() <= 80 ? text : text.substr(0, 77) + "...";
+    diag.error(loc, "syntax error: " + error + " in '" + quoted + "'");
   }
 
   // Runs the chunk once to get the function and keeps it in the registry.

@@ -246,7 +246,7 @@ TEST_CASE("syntax errors name the line of a multi-line script and the end of the
                                 w.diag));
   REQUIRE(w.diag.size() == 2);
   CHECK(w.diag.items()[1].message ==
-        "syntax error: unexpected symbol at the end of the expression");
+        "syntax error: unexpected symbol at the end of the expression in 'ball_distance < '");
   CHECK(w.diag.items()[1].where.line == 7);
 }
 
