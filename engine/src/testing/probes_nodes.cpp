@@ -183,9 +183,15 @@ class IntentionProbe final : public Probe {
   }
   std::string expected() const override { return arbitrator_ + " intends " + option_; }
   std::string actual(const Observation&) const override {
+    // An arbitrator that was not ticked (idle, no intention) is not running, as a state machine
+    // that is not is reported.
     std::string s;
-    for (const Behavior* a : arbitrators_) s += (s.empty() ? "" : ", ") + intentionOf(*a);
-    return arbitrator_ + " intends " + s;
+    for (const Behavior* a : arbitrators_) {
+      const std::string intention = intentionOf(*a);
+      if (a->status() != Status::Idle || intention != "none")
+        s += (s.empty() ? "" : ", ") + intention;
+    }
+    return arbitrator_ + (s.empty() ? " not running" : " intends " + s);
   }
 
  private:

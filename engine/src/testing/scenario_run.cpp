@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 namespace libero::testing {
 
@@ -29,7 +30,26 @@ struct Tracked {
   const Expectation* x;
   bool done = false;       // decided (passed or failed)
   bool satisfied = false;  // eventually: seen
+  // Eventually: what the window showed instead, each kind once (its text with the numbers
+  // taken out, so a walk whose speed changes is one kind), with the time it was first seen.
+  std::vector<std::pair<std::string, double>> seen;
+  std::set<std::string> kinds;
 };
+
+constexpr std::size_t kSeenKinds = 4;
+
+// `text` with every number replaced by '#': the kind of an observation.
+std::string kindOf(const std::string& text) {
+  std::string k;
+  for (char c : text) {
+    const bool number = (c >= '0' && c <= '9') || c == '.' || c == '-';
+    if (!number)
+      k += c;
+    else if (k.empty() || k.back() != '#')
+      k += '#';
+  }
+  return k;
+}
 
 }  // namespace
 
@@ -112,10 +132,10 @@ ScenarioResult runScenario(ScenarioData& d) {
   TraceRecorder trace(d.program->nodes().size());
   std::vector<const Behavior*> active;
   std::vector<Tracked> tracked;
-  for (const auto& x : d.expectations) tracked.push_back({&x});
+  for (const auto& x : d.expectations) tracked.emplace_back().x = &x;
   std::vector<bool> stepDone(d.script.size(), false);
 
-  auto fail = [&](const Expectation& x, const Observation& o) {
+  auto fail = [&](const Expectation& x, const Observation& o, const Tracked* window = nullptr) {
     Failure f;
     f.where = x.where;
     f.expectation = x.describe();
@@ -123,6 +143,14 @@ ScenarioResult runScenario(ScenarioData& d) {
     f.time = o.time;
     f.expected = x.expectedText();
     f.actual = x.probe->actual(o);
+    if (window) {
+      // The last tick alone may hide what the window held (a kick the wrong way, then a walk).
+      std::string earlier;
+      for (const auto& [text, at] : window->seen)
+        if (kindOf(text) != kindOf(f.actual))
+          earlier += (earlier.empty() ? "" : "; ") + text + " at " + fmt(at) + " s";
+      if (!earlier.empty()) f.actual += " (the window's last tick; before it: " + earlier + ")";
+    }
     std::string path = describeActive(*agent.root());
     f.activePath = path.empty() ? "-" : path;
     f.recent = trace.recent();
@@ -194,10 +222,15 @@ ScenarioResult runScenario(ScenarioData& d) {
           break;
         case When::Eventually:
           if (!inWindow) break;
-          if (x.probe->holds(o))
+          if (x.probe->holds(o)) {
             tr.done = tr.satisfied = true;
-          else if (lastInWindow)
-            tr.done = true, fail(x, o);
+            break;
+          }
+          if (tr.seen.size() < kSeenKinds) {
+            std::string text = x.probe->actual(o);
+            if (tr.kinds.insert(kindOf(text)).second) tr.seen.emplace_back(std::move(text), t);
+          }
+          if (lastInWindow) tr.done = true, fail(x, o, &tr);
           break;
         case When::Always:
         case When::Never:

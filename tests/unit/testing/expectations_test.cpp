@@ -48,6 +48,18 @@ TEST_CASE("eventually fails at the end of its window", "[scenario][expect]") {
   CHECK_FALSE(f.recent.empty());
 }
 
+TEST_CASE("a failed eventually also shows what else its window held, each kind once",
+          "[scenario][expect]") {
+  // The aligned striker kicks until it loses the ball, then searches: the last tick alone hid
+  // the kick.
+  auto f =
+      onlyFailure(support::run(striker(kAligned, "  - {eventually: {within: 1, motion: stand}}\n",
+                                       "script:\n  - {at: 0.3, set: {ball_seen: false}}\n")));
+  INFO(f.actual);
+  CHECK_THAT(f.actual, Catch::Contains("(the window's last tick; before it: kick toward ") &&
+                           Catch::Contains(" at 0 s"));
+}
+
 TEST_CASE("never fails at the first tick its condition holds", "[scenario][expect]") {
   auto f = onlyFailure(support::run(striker(kAligned, "  - {never: {motion: kick}}\n")));
   CHECK(f.tick == 0);

@@ -136,3 +136,14 @@ TEST_CASE("coverage lists what no tick reached", "[scenario][coverage]") {
   CHECK(has("node SearchBall"));
   CHECK_FALSE(has("node ApproachBall"));
 }
+
+TEST_CASE("unreached items are listed by file, line and column as numbers",
+          "[scenario][coverage]") {
+  Coverage c;
+  c.items = {"f.xml:17:11 node A", "f.xml:9:11 node B",  "f.xml:44:24 node C",
+             "f.xml:44:7 node D",  "e.xml:100:1 node E", "f.xml:9:2 node F"};
+  c.reached = {"f.xml:44:24 node C"};
+  CHECK(c.unreached() == std::vector<std::string>{"e.xml:100:1 node E", "f.xml:9:2 node F",
+                                                  "f.xml:9:11 node B", "f.xml:17:11 node A",
+                                                  "f.xml:44:7 node D"});
+}
