@@ -5,6 +5,7 @@
 
 #include "command.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -79,8 +80,12 @@ int convert(const std::string& in, const std::string& out) {
     std::cerr << "libero convert: cannot write " << out << "\n";
     return 2;
   }
-  std::cout << in << " -> " << out << " (" << doc.definitions.size() << " definition"
-            << (doc.definitions.size() == 1 ? "" : "s") << ")\n";
+  // Counted as `libero check` counts them: a TreeNodesModel declares, it defines nothing.
+  const auto definitions =
+      std::count_if(doc.definitions.begin(), doc.definitions.end(),
+                    [](const NodeDef& d) { return d.tag != "TreeNodesModel"; });
+  std::cout << in << " -> " << out << " (" << definitions << " definition"
+            << (definitions == 1 ? "" : "s") << ")\n";
   return 0;
 }
 

@@ -14,10 +14,9 @@ std::string highLevelState(const Behavior& root) {
   int depth = 0;
   std::string atDepth2;
   while (b) {
-    if (depth > 0) {
-      std::string d = b->detail();
-      if (!d.empty()) return d;
-    }
+    // The root too: a role whose main behaviour is a state machine or an arbitrator.
+    std::string d = b->detail();
+    if (!d.empty()) return d;
     if (depth == 2) atDepth2 = b->info().name();
     const Behavior* next = nullptr;
     for (const auto& c : b->children())
