@@ -136,6 +136,7 @@ void BM_MatchCycleDuringReload(benchmark::State& state) {
     // The control: a second idle run against the first, as longest_tick_ratio compares a reload
     // with one. Its spread is what the machine alone gives such a ratio of two maxima.
     controlLongest.push_back(runIdle(cycle, n, controlTick));
+    robotTicks.addControl(cycle());  // a cycle as far from any swap as the idle runs go
     if (s.match->finished()) state.SkipWithError("the match ended");
   }
   const double cycleMedian = median(normal), tick = median(normalTick);
@@ -145,6 +146,11 @@ void BM_MatchCycleDuringReload(benchmark::State& state) {
   state.counters["tick_us"] = 1e6 * tick;
   state.counters["swap_tick_ratio"] = median(swapTick) / tick;
   state.counters["swap_robot_tick_ratio"] = robotTicks.worstSwapRatio();
+  state.counters["idle_robot_tick_ratio"] = robotTicks.worstControlRatio();
+  // The same as swap_robot_tick_ratio for the away team's robots (they tick after the home
+  // team's), whose programs no reload touches: what the swap cycle costs a robot apart from its
+  // own edit.
+  state.counters["untouched_robot_tick_ratio"] = robotTicks.worstSwapRatio(5);
   state.counters["build_tick_ratio"] = tick / median(idleTick);
   state.counters["longest_tick_ratio"] = median(reloadLongest) / median(idleLongest);
   state.counters["idle_longest_tick_ratio"] = median(controlLongest) / median(idleLongest);

@@ -196,6 +196,7 @@ void BM_CycleDuringReload(benchmark::State& state) {
     // The control: a second idle run against the first, as longest_tick_ratio compares a reload
     // with one. Its spread is what the machine alone gives such a ratio of two maxima.
     controlLongest.push_back(runIdle(cycle, n, controlTick));
+    robotTicks.addControl(cycle());  // a cycle as far from any swap as the idle runs go
   }
   const double reloads = static_cast<double>(state.iterations());
   const double mean = normal / static_cast<double>(std::max(1L, normalCycles));
@@ -214,15 +215,16 @@ void BM_CycleDuringReload(benchmark::State& state) {
   state.counters["cycles_per_reload"] = static_cast<double>(reloadCycles) / reloads;
   // Robot ticks. tick_us: a normal cycle's longest; the swap cycle's and its neighbours' against
   // it. swap_robot_tick_ratio: each robot's median tick in the swap cycle against its own in the
-  // normal cycles, the worst robot's (RobotTicks). longest_tick_ratio: issue #10's figure, the
-  // longest tick of a reload against the longest of as many idle cycles, and
-  // idle_longest_tick_ratio the same for two idle runs, its control; build_tick_ratio: a normal
-  // cycle's tick against an idle one's.
+  // normal cycles, the worst robot's, and idle_robot_tick_ratio its control (RobotTicks).
+  // longest_tick_ratio: issue #10's figure, the longest tick of a reload against the longest of as
+  // many idle cycles, and idle_longest_tick_ratio the same for two idle runs, its control;
+  // build_tick_ratio: a normal cycle's tick against an idle one's.
   const double tick = median(normalTick), idle = median(idleTick);
   state.counters["tick_us"] = 1e6 * tick;
   state.counters["idle_tick_us"] = 1e6 * idle;
   state.counters["swap_tick_ratio"] = median(swapTick) / tick;
   state.counters["swap_robot_tick_ratio"] = robotTicks.worstSwapRatio();
+  state.counters["idle_robot_tick_ratio"] = robotTicks.worstControlRatio();
   state.counters["before_swap_tick_ratio"] = median(beforeSwapTick) / tick;
   state.counters["after_swap_tick_ratio"] = median(afterSwapTick) / tick;
   state.counters["build_tick_ratio"] = tick / idle;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cstdint>
 #include <ctime>
 #include <filesystem>
 #include <functional>
@@ -109,25 +110,35 @@ struct Cycle {
 // one preemption away from any value; a robot's median tick is what its code costs. So the
 // figure that shows whether a swap slows the ticks after it is each robot's median tick in the
 // swap cycles against its own median in the normal ones, for the robot the swap slows most.
+//
+// Its control is the same figure for one cycle of each idle run, which swaps nothing: a median of
+// as few samples, of the worst of the robots, spreads with the machine's noise alone.
 class RobotTicks {
  public:
   void addNormal(const Cycle& c) { add(c, normal_); }
   void addSwap(const Cycle& c) { add(c, swap_); }
-  double worstSwapRatio() const {
+  void addControl(const Cycle& c) { add(c, control_); }
+  // Robots [first, end) only: in a match, the other team's, which no reload touches.
+  double worstSwapRatio(std::size_t first = 0, std::size_t end = SIZE_MAX) const {
+    return worstRatio(swap_, first, end);
+  }
+  double worstControlRatio() const { return worstRatio(control_); }
+
+ private:
+  double worstRatio(const std::vector<std::vector<double>>& of, std::size_t first = 0,
+                    std::size_t end = SIZE_MAX) const {
     double worst = 0;
-    for (std::size_t r = 0; r < std::min(normal_.size(), swap_.size()); ++r) {
+    for (std::size_t r = first; r < std::min({normal_.size(), of.size(), end}); ++r) {
       const double normal = median(normal_[r]);
-      if (normal > 0) worst = std::max(worst, median(swap_[r]) / normal);
+      if (normal > 0) worst = std::max(worst, median(of[r]) / normal);
     }
     return worst;
   }
-
- private:
   static void add(const Cycle& c, std::vector<std::vector<double>>& to) {
     if (to.size() < c.robots) to.resize(c.robots);
     for (std::size_t r = 0; r < c.robots; ++r) to[r].push_back(c.robotTicks[r]);
   }
-  std::vector<std::vector<double>> normal_, swap_;
+  std::vector<std::vector<double>> normal_, swap_, control_;
 };
 
 // One reload as the loop sees it: ask the editor, then cycle until the poll that swaps, and one
