@@ -16,6 +16,15 @@ std::string literalForm(ValueType type) {
                                     : std::string();
 }
 
+namespace {
+// The shape of a blackboard key as written: letters, digits, '_', '/' and '@'.
+bool looksLikeKey(const std::string& text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '_' || c == '@' || c == '/';
+  });
+}
+}  // namespace
+
 bool isPortName(std::string_view name) {
   // An ASCII letter, as BT.CPP port names start: std::isalpha is a call into the C library
   // (and depends on the locale), for every attribute of every node.
@@ -99,18 +108,14 @@ std::span<PortBinding> Builder::bindPorts(const NodeManifest& manifest, const No
       } else {
         b.bindSlot(key(*k, port.type, where));
       }
-    } else if (port.literalNamesEntry && !text.empty()) {
+    } else if (port.literalNamesEntry && looksLikeKey(text)) {
       b.bindSlot(key(text, port.type, where));
     } else if (port.direction != PortDirection::Input) {
       // Suggest the key the author probably meant: the literal itself when it looks like a key.
-      const bool looksLikeKey =
-          !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) {
-            return std::isalnum(c) || c == '_' || c == '@' || c == '/';
-          });
       diag_.error(
           where,
           "output port '" + port.name + "' of '" + manifest.id + "' needs a blackboard reference",
-          "write " + port.name + "=\"{" + (looksLikeKey ? text : port.name) + "}\"");
+          "write " + port.name + "=\"{" + (looksLikeKey(text) ? text : port.name) + "}\"");
     } else if (!port.choices.empty() &&
                std::find(port.choices.begin(), port.choices.end(), text) == port.choices.end()) {
       reportChoice(manifest, port, text, where);

@@ -35,15 +35,19 @@ class XmlReader {
                                                        pugi::parse_default, pugi::encoding_utf8);
     if (!r) {
       if (r.status == pugi::status_end_element_mismatch) {
-        // pugixml points at the end tag's name, and names neither element: the end tag is named
-        // from the text.
+        // pugixml points at the name of the end tag that closes the wrong element (and names
+        // neither), or at the end of a file that ends with an element open.
         const std::size_t begin = std::min(static_cast<std::size_t>(r.offset), text_.size());
-        const std::size_t end = text_.find_first_of(" \t\r\n>", begin);
-        const std::string name = text_.substr(begin, std::min(end, begin + 64) - begin);
-        diag_.error(
-            pos_.at(r.offset),
-            "malformed XML: the end tag </" + name + "> does not close the element open here",
-            "an element opened before it is not closed, or this end tag is misspelt");
+        const std::size_t end = std::min(text_.find_first_of(" \t\r\n>", begin), begin + 64);
+        const std::string name = text_.substr(begin, end - begin);
+        if (begin >= 2 && text_.compare(begin - 2, 2, "</") == 0 && !name.empty())
+          diag_.error(
+              pos_.at(r.offset),
+              "malformed XML: the end tag </" + name + "> does not close the element open here",
+              "an element opened before it is not closed, or this end tag is misspelt");
+        else
+          diag_.error(pos_.at(r.offset),
+                      "malformed XML: the file ends before every element is closed");
         return doc;
       }
       diag_.error(pos_.at(r.offset), std::string("malformed XML: ") + r.description());

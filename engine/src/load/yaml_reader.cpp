@@ -270,13 +270,14 @@ class YamlReader {
       if (!item.IsScalar() || item.Scalar().empty()) return false;
       return std::isupper(static_cast<unsigned char>(item.Scalar()[0])) != 0;
     };
-    if (v.IsSequence() && v.size() > 0 && std::all_of(v.begin(), v.end(), looksLikeNode)) {
+    if (!def.tag.empty() && v.IsSequence() && v.size() > 0 &&
+        std::all_of(v.begin(), v.end(), looksLikeNode)) {
       // A list of what reads as nodes under another key: a misspelt or misplaced `children:`.
       std::string hint = didYouMean(name, {"children"});
-      diag_.error(
-          at(k.Mark()),
-          "'" + def.tag + "' has no attribute '" + name + "', and its value is a list of nodes",
-          hint.empty() ? "child nodes go under children:" : hint);
+      diag_.error(at(k.Mark()),
+                  "'" + name + "' of '" + def.tag +
+                      "' holds a list of nodes, and an attribute is a single value",
+                  hint.empty() ? "child nodes go under children:" : hint);
       return;
     }
     if (auto s = scalar(v, "attribute '" + name + "'")) {

@@ -256,6 +256,11 @@ void warmPlan(const EditPlan& plan, const Program& from, WarmList& out) {
   for (const auto& g : plan.grafts) node(g.old);
   for (const auto& a : plan.adopts) node(a.old);
   for (const auto& r : plan.orphans) node(r);
+  // What the fresh subtrees' first ticks read of the new program (port bindings and literals,
+  // a state machine's tables): the same for every robot of the role, so listed once, here.
+  for (const auto& r : plan.replaces)
+    plan.to->tickMemory(*plan.to->nodes()[r.fresh],
+                        [&](const void* p, std::size_t bytes) { out.add(p, bytes); });
 }
 
 void warmEdit(const InstanceEdit& edit, WarmList& out) {
@@ -268,19 +273,15 @@ void warmEdit(const InstanceEdit& edit, WarmList& out) {
   out.object(&edit);
   out.items(edit.subtrees);
   // Each fresh subtree whole, as its first tick reads it: every node's object, its children's
-  // pointers, its pre/post-conditions, and in the new program its port bindings and literals.
-  // The worker wrote all of them, so the loop thread's first tick found each in the other core's
-  // cache, one after the other (docs/reload.md, "Where they stand").
-  for (std::size_t k = 0; k < edit.subtrees.size(); ++k) {
-    forEachNode(*edit.subtrees[k], [&](const Behavior& b, int) {
+  // pointers and its pre/post-conditions (what it reads of the program: warmPlan). The worker
+  // wrote all of them, so the loop thread's first tick found each in the other core's cache, one
+  // after the other (docs/reload.md, "Where they stand").
+  for (const auto& s : edit.subtrees)
+    forEachNode(*s, [&](const Behavior& b, int) {
       fresh(&b);
       out.add(b.children().data(), b.children().size_bytes());
       out.object(b.hooks());
     });
-    const Program& to = *edit.plan->to;
-    to.tickMemory(*to.nodes()[edit.plan->replaces[k].fresh],
-                  [&](const void* p, std::size_t bytes) { out.add(p, bytes); });
-  }
   out.items(edit.graftParents);
   out.items(edit.adopters);
   out.add(edit.unused.data(), edit.unused.capacity() * sizeof(edit.unused[0]));

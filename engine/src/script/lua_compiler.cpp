@@ -183,6 +183,25 @@ class LuaScriptCompiler final : public ScriptCompiler {
     return out + " end";
   }
 
+  // Line `line` (1-based; the last one past the end) of a script, as a diagnostic quotes it, as
+  // unknown names are quoted ("... in 'ball_seen =='"): one line, at most 80 characters, cut
+  // between UTF-8 characters.
+  static std::string quotedLine(const std::string& text, int line) {
+    std::size_t begin = 0;
+    for (int l = 1; l < line; ++l) {
+      const std::size_t nl = text.find('\n', begin);
+      if (nl == std::string::npos) break;
+      begin = nl + 1;
+    }
+    std::string s = text.substr(begin, text.find('\n', begin) - begin);
+    if (s.size() > 80) {
+      std::size_t cut = 77;
+      while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+      s = s.substr(0, cut) + "...";
+    }
+    return s;
+  }
+
   // Lua's line numbers are the text's (see chunk()); a line past the text is the wrapper's
   // closing `)`/`end`, which the author never wrote, so "near ')'" becomes "at the end".
   static void syntaxError(const std::string& text, const Prepared& p, const SourceLocation& where,
@@ -197,10 +216,7 @@ class LuaScriptCompiler final : public ScriptCompiler {
       loc.line += line - 1;
       loc.column = 0;
     }
-    // The text quoted as unknown names are ("... in 'ball_seen =='"): the location is the
-    // attribute's, which may hold a long script.
-    const std::string quoted = text.size() <= 80 ? text : text.substr(0, 77) + "...";
-    diag.error(loc, "syntax error: " + error + " in '" + quoted + "'");
+    diag.error(loc, "syntax error: " + error + " in '" + quotedLine(text, line) + "'");
   }
 
   // Runs the chunk once to get the function and keeps it in the registry.

@@ -38,15 +38,24 @@ struct Tracked {
 
 constexpr std::size_t kSeenKinds = 4;
 
-// `text` with every number replaced by '#': the kind of an observation.
+// `text` with every number replaced by '#': the kind of an observation. A number starts where no
+// name goes on (digits in `attack1` are the name's).
 std::string kindOf(const std::string& text) {
+  auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  auto word = [&](char c) {
+    return digit(c) || c == '_' || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+  };
   std::string k;
-  for (char c : text) {
-    const bool number = (c >= '0' && c <= '9') || c == '.' || c == '-';
-    if (!number)
-      k += c;
-    else if (k.empty() || k.back() != '#')
+  for (std::size_t i = 0; i < text.size();) {
+    const bool sign = text[i] == '-' && i + 1 < text.size() && digit(text[i + 1]);
+    if ((digit(text[i]) || sign) && (i == 0 || !word(text[i - 1]))) {
+      std::size_t j = i + 1;
+      while (j < text.size() && (digit(text[j]) || text[j] == '.')) ++j;
       k += '#';
+      i = j;
+    } else {
+      k += text[i++];
+    }
   }
   return k;
 }

@@ -28,6 +28,8 @@ TEST_CASE("malformed XML is reported with pugixml's message at its position",
 }
 
 TEST_CASE("an end tag that closes the wrong element is named", "[load][errors][xml]") {
+  CHECK(xmlError("<root>\n<BehaviorTree ID=\"M\">\n<Act/>\n</BehaviorTree>\n") ==
+        "f.xml:4:16: error: malformed XML: the file ends before every element is closed");
   CHECK(xmlError("<root>\n  <BehaviorTree ID=\"M\">\n    <Act>\n  </BehaviorTree>\n</root>") ==
         "f.xml:4:5: error: malformed XML: the end tag </BehaviorTree> does not close the element "
         "open here (an element opened before it is not closed, or this end tag is misspelt)");
@@ -125,11 +127,11 @@ TEST_CASE("YAML keys both under a tag and beside it, and a misspelt children:, s
         "f.yaml:3:7: error: 'Sequence' has keys both under it and beside it (write its attributes "
         "and children: either all indented under 'Sequence:' or all at the level of 'Sequence')");
   CHECK(yamlError("definitions:\n  - Sequence:\n    childs: [A, {B: {x: 1}}]\n") ==
-        "f.yaml:3:5: error: 'Sequence' has no attribute 'childs', and its value is a list of nodes "
-        "(child nodes go under children:)");
+        "f.yaml:3:5: error: 'childs' of 'Sequence' holds a list of nodes, and an attribute is a "
+        "single value (child nodes go under children:)");
   CHECK(yamlError("definitions:\n  - Sequence:\n    childen: [A]\n") ==
-        "f.yaml:3:5: error: 'Sequence' has no attribute 'childen', and its value is a list of "
-        "nodes (did you mean 'children'?)");
+        "f.yaml:3:5: error: 'childen' of 'Sequence' holds a list of nodes, and an attribute is a "
+        "single value (did you mean 'children'?)");
 }
 
 TEST_CASE("a YAML attribute value must be a scalar", "[load][errors][yaml]") {

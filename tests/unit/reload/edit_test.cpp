@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdint>
 #include <sstream>
 
 using namespace libero;
@@ -382,9 +384,50 @@ TEST_CASE("reload: the swap's warm list names every cache line a range touches, 
   w.add(nullptr, 64);  // an empty vector's data
   w.add(buffer, 0);
   CHECK(w.size() == 3);
+  // Never more than its cap, however much is asked.
+  std::vector<char> big((WarmList::kMaxLines + 10) * WarmList::kLine);
+  w.add(big.data(), big.size());
+  CHECK(w.size() == WarmList::kMaxLines);
 }
 
-TEST_CASE("reload: what a fresh subtree's first tick reads of the program is what the swap warms",
+TEST_CASE(
+    "reload: the swap warms each fresh node's object, and once per plan what it reads of "
+    "the new program",
+    "[reload]") {
+  Fixture f;
+  f.script("E", {Status::Running});
+  auto program = build(f, big(3, 0));
+  auto next = build(f, big(3, 1));
+  auto plan = planEdit(*program, *next, {});
+  REQUIRE(plan);
+  REQUIRE(plan->replaces.size() == 1);  // E, whose value changed
+  auto edit = prepareEdit(plan, *next);
+  REQUIRE(edit);
+  auto lineOf = [](const void* p) {
+    return reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(p) &
+                                         ~(WarmList::kLine - 1));
+  };
+  auto listed = [&](const WarmList& w, const void* p) {
+    return std::find(w.lines().begin(), w.lines().end(), lineOf(p)) != w.lines().end();
+  };
+  WarmList shared, robot;
+  warmPlan(*plan, *program, shared);
+  warmEdit(*edit, robot);
+  // E's binding and its literal `value`, in the new program: with the plan, not with each robot.
+  std::vector<const void*> read;
+  next->tickMemory(*next->nodes()[plan->replaces[0].fresh], [&](const void* p, std::size_t bytes) {
+    if (bytes > 0) read.push_back(p);
+  });
+  REQUIRE(read.size() == 2);
+  for (const void* p : read) {
+    CHECK(listed(shared, p));
+    CHECK_FALSE(listed(robot, p));
+  }
+  // The fresh E itself, from the start of its object, with this robot's edit.
+  CHECK(listed(robot, dynamic_cast<const void*>(edit->subtrees[0].get())));
+}
+
+TEST_CASE("reload: Program::tickMemory names the bindings and literals a subtree's ticks read",
           "[reload]") {
   Fixture f;
   auto program = build(f, R"(<root><BehaviorTree ID="M"><Sequence><Sleep msec="250"/>)"
@@ -397,6 +440,8 @@ TEST_CASE("reload: what a fresh subtree's first tick reads of the program is wha
   auto collect = [&](const void* p, std::size_t bytes) {
     if (bytes == 0) return;  // a node without ports
     ++ranges;
+    // A literal is one Value; a binding array is a whole number of bindings, never that size.
+    static_assert(sizeof(Value) % sizeof(PortBinding) != 0);
     if (bytes == sizeof(Value))
       literals.push_back(std::get<std::int64_t>(*static_cast<const Value*>(p)));
   };

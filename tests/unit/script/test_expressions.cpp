@@ -242,6 +242,7 @@ TEST_CASE("syntax errors name the line of a multi-line script and the end of the
       w.compiler->parse("x = 1\ny = = 2", ExpressionUse::Script, Dialect::Lua, w.where, w.diag));
   REQUIRE(w.diag.size() == 1);
   CHECK(w.diag.items()[0].where.line == 8);
+  CHECK_THAT(w.diag.items()[0].message, Catch::EndsWith(" in 'y = = 2'"));  // its line only
   CHECK_FALSE(w.compiler->parse("ball_distance < ", ExpressionUse::Condition, Dialect::Lua, w.where,
                                 w.diag));
   REQUIRE(w.diag.size() == 2);

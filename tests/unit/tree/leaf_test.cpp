@@ -83,6 +83,11 @@ TEST_CASE("SetBlackboard: output_key=\"k\" names the entry k, as BT.CPP writes i
   CHECK(f.tick() == Status::Success);
   CHECK(f.blackboard->value(f.schema.find("target")) == Value(std::int64_t{2}));
   CHECK(f.blackboard->value(f.schema.find("copy")) == Value(std::int64_t{2}));
+  // Text that is no key's shape (a brace missing) is still an error, not an odd entry.
+  Fixture g;
+  CHECK_FALSE(g.load(libero::test::bt("\n<SetBlackboard value=\"1\" output_key=\"{target\"/>")));
+  CHECK_THAT(g.diag.str(),
+             Catch::Contains("test.xml:2:") && Catch::Contains("needs a blackboard reference"));
 }
 
 TEST_CASE("SetBlackboard: writing a string again does not allocate once capacity is reached",
