@@ -272,19 +272,19 @@ void warmEdit(const InstanceEdit& edit, WarmList& out) {
   auto fresh = [&](const Behavior* b) { out.add(dynamic_cast<const void*>(b), kObjectBytes); };
   out.object(&edit);
   out.items(edit.subtrees);
-  // Each fresh subtree whole, as its first tick reads it: every node's object, its children's
-  // pointers and its pre/post-conditions (what it reads of the program: warmPlan). The worker
-  // wrote all of them, so the loop thread's first tick found each in the other core's cache, one
-  // after the other (docs/reload.md, "Where they stand").
+  out.items(edit.graftParents);
+  out.items(edit.adopters);
+  out.add(edit.unused.data(), edit.unused.capacity() * sizeof(edit.unused[0]));
+  // Last, as it may fill the list: each fresh subtree whole, as its first tick reads it: every
+  // node's object, its children's pointers and its pre/post-conditions (what it reads of the
+  // program: warmPlan). The worker wrote all of them, so the loop thread's first tick found each in
+  // the other core's cache, one after the other (docs/reload.md, "Where they stand").
   for (const auto& s : edit.subtrees)
     forEachNode(*s, [&](const Behavior& b, int) {
       fresh(&b);
       out.add(b.children().data(), b.children().size_bytes());
       out.object(b.hooks());
     });
-  out.items(edit.graftParents);
-  out.items(edit.adopters);
-  out.add(edit.unused.data(), edit.unused.capacity() * sizeof(edit.unused[0]));
 }
 
 std::shared_ptr<const ProgramLineage> editedLineage(const EditPlan& plan,

@@ -114,6 +114,9 @@ void warm(ReloadResult& r) {
   w.object(r.job.get());
   w.items(r.job->teams);
   w.items(r.roles);
+  w.add(r.line.data(), r.line.capacity());
+  // The edits last: a big one may fill the list (WarmList::kMaxLines), and what the swap itself
+  // reads must not be what is left out.
   const EditPlan* plan = nullptr;
   for (const RoleUpdate& ru : r.roles) {
     w.items(ru.prepared);
@@ -124,7 +127,6 @@ void warm(ReloadResult& r) {
       warmEdit(*p.edit, w);
     }
   }
-  w.add(r.line.data(), r.line.capacity());
 }
 
 }  // namespace
