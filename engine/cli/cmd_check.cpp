@@ -6,13 +6,30 @@
 #include "cli/session.hpp"
 #include "command.hpp"
 
+#include <algorithm>
 #include <iostream>
+#include <tuple>
+#include <vector>
 
 namespace libero::cli {
 namespace {
 
 std::string counted(std::size_t n, const std::string& what) {
   return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+// Every error, by file, line and column: the builder finds them in the order it compiles, which
+// is not the file's (a duplicate is found after what it duplicates, a definition where it is
+// called). Errors at one place keep their order.
+std::string byPlace(const Diagnostics& diag) {
+  std::vector<Diagnostic> items = diag.items();
+  std::stable_sort(items.begin(), items.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return std::tie(a.where.file.str(), a.where.line, a.where.column) <
+           std::tie(b.where.file.str(), b.where.line, b.where.column);
+  });
+  std::string s;
+  for (const auto& d : items) s += d.str() + "\n";
+  return s;
 }
 
 // One file, with the skills of a fresh session: every error on stderr, the summary on stdout.
@@ -26,7 +43,7 @@ bool checkFile(const std::string& file, const std::string& main) {
     summary = checkDefinitions(session.registry, session.schema, session.params, docs, {file}, main,
                                diag);
   if (!diag.empty()) {
-    std::cerr << diag.str();
+    std::cerr << byPlace(diag);
     std::cout << file << ": " << counted(diag.size(), "error") << "\n";
     return false;
   }
